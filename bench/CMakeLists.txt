@@ -1,0 +1,3 @@
+find_package(benchmark REQUIRED)
+add_executable(crumble_bench_kernel bench_kernel.cpp)
+target_link_libraries(crumble_bench_kernel PRIVATE crumble_lib benchmark::benchmark)

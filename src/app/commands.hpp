@@ -1,0 +1,30 @@
+#pragma once
+// The subcommands of the `crumble` executable. Each returns the process exit code:
+// 0 success, 1 runtime failure, 2 bad input (config, arguments, files).
+#include <string>
+#include <vector>
+
+namespace crumble {
+
+struct RunOptions {
+  std::string case_file;
+  std::string out_dir;  // empty: runs/<case stem>
+  int threads = 0;      // 0: OpenMP default
+  bool force = false;
+  std::vector<std::string> sets;
+};
+int run_command(const RunOptions& o);
+
+struct BenchOptions {
+  int threads = 0;
+  double chi = 0.0;
+  long steps = 2000;
+  long warmup = 100;
+  bool json = false;
+  int per_row = 200, rows = 200;
+};
+int bench_command(const BenchOptions& o);
+
+int params_command();
+
+}  // namespace crumble

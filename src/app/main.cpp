@@ -1,0 +1,41 @@
+// crumble: command line entry point (CLI11).
+#include <CLI/CLI.hpp>
+
+#include "app/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"crumble: DEM of adhesive powders and their fracture (Matsui et al. 2010)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", CRUMBLE_VERSION);
+
+  crumble::RunOptions ro;
+  auto* run = app.add_subcommand("run", "run a case: a particle file and stages, or the paper's experiment");
+  run->add_option("case", ro.case_file, "case TOML file")->required()->check(CLI::ExistingFile);
+  run->add_option("--out", ro.out_dir, "run directory (default runs/<case name>)");
+  run->add_option("--threads", ro.threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
+  run->add_flag("--force", ro.force, "overwrite an existing run directory");
+  run->add_option("--set", ro.sets, "override a parameter: key=value (repeatable); see `crumble params`");
+
+  crumble::BenchOptions bo;
+  auto* bench = app.add_subcommand("bench", "throughput on the standard system (40,000 powders, hex lattice)");
+  bench->add_option("--threads", bo.threads, "OpenMP threads")->check(CLI::Range(1, 1024));
+  bench->add_option("--chi", bo.chi, "adhesion chi [%]")->check(CLI::Range(0.0, 50.0));
+  bench->add_option("--steps", bo.steps, "timed steps")->check(CLI::Range(1L, 100000000L));
+  bench->add_option("--warmup", bo.warmup, "warm-up steps")->check(CLI::Range(0L, 100000000L));
+  bench->add_option("--per-row", bo.per_row, "powders per row")->check(CLI::Range(4, 100000));
+  bench->add_option("--rows", bo.rows, "rows (even)")->check(CLI::Range(4, 100000));
+  bench->add_flag("--json", bo.json, "print one JSON object");
+
+  auto* params = app.add_subcommand("params", "list every parameter with unit, default, bounds, description");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  if (*run) return crumble::run_command(ro);
+  if (*bench) return crumble::bench_command(bo);
+  if (*params) return crumble::params_command();
+  return 2;
+}

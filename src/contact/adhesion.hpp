@@ -1,0 +1,29 @@
+#pragma once
+// The paper's adhesion (section 2, Fig. 1; MODEL.md "Adhesion"): on departure the
+// normal force is shifted down by k_H d0^(3/2) so that it vanishes at d = d0 and
+// attracts for 0 < d < d0; d0 = (chi/100)(a_i + a_j).
+#include <cmath>
+#include <cstdint>
+
+namespace crumble {
+
+// Which overlaps count as "departing".
+enum class BranchRule : std::uint8_t {
+  Velocity = 0,   // dd/dt < 0 (MODEL.md default)
+  Unloading = 1,  // d below the largest overlap this contact has reached
+};
+
+struct PaperAdhesion {
+  static constexpr bool enabled = true;
+  static double d0(double chi_percent, double ai, double aj) { return 0.01 * chi_percent * (ai + aj); }
+  // Constant subtracted on departure: k_H d0^(3/2).
+  static double pull(double kH, double d0) { return kH * d0 * std::sqrt(d0); }
+  static double f_n(double f_in, double pull, bool departing) { return departing ? f_in - pull : f_in; }
+};
+
+struct NoAdhesion {
+  static constexpr bool enabled = false;
+  static double f_n(double f_in, double, bool) { return f_in; }
+};
+
+}  // namespace crumble

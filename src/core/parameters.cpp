@@ -1,0 +1,211 @@
+#include "core/parameters.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include <fmt/format.h>
+
+namespace crumble {
+
+namespace {
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+ParamSpec real(std::string key, std::string unit, std::string def, double lo, double hi, std::string help,
+               bool lo_open = false) {
+  return {std::move(key), ParamKind::Real, std::move(unit), std::move(def), lo, hi, {}, std::move(help), lo_open};
+}
+ParamSpec integer(std::string key, std::string unit, std::string def, double lo, double hi, std::string help) {
+  return {std::move(key), ParamKind::Integer, std::move(unit), std::move(def), lo, hi, {}, std::move(help)};
+}
+ParamSpec flag(std::string key, std::string def, std::string help) {
+  return {std::move(key), ParamKind::Bool, "-", std::move(def), -inf, inf, {}, std::move(help)};
+}
+ParamSpec text(std::string key, std::string def, std::string help) {
+  return {std::move(key), ParamKind::Text, "-", std::move(def), -inf, inf, {}, std::move(help)};
+}
+ParamSpec choice(std::string key, std::string def, std::vector<std::string> ch, std::string help) {
+  return {std::move(key), ParamKind::Choice, "-", std::move(def), -inf, inf, std::move(ch), std::move(help)};
+}
+
+std::vector<ParamSpec> make_table() {
+  std::vector<ParamSpec> t = {
+      // particles from a file (hand-made cases)
+      text("particles.file", "\"\"", "CSV with header x,y,radius,vx,vy,omega[,group], relative to the case file"),
+      // box
+      {"box.x", ParamKind::Range, "m", "[0.0, 0.0]", -inf, inf, {}, "x extent [lo, hi], periodic (grid cases: computed)"},
+      {"box.y", ParamKind::Range, "m", "[0.0, 0.0]", -inf, inf, {}, "y extent [lo, hi] (grid cases: computed)"},
+      flag("box.y_walls", "true", "true: flat walls close the box in y; false: periodic in y"),
+      // material, Table 1
+      real("material.E", "Pa", "4.9e9", 0.0, inf, "Young's modulus (Table 1)", true),
+      real("material.nu", "-", "0.23", 0.0, 0.5, "Poisson's ratio (Table 1)"),
+      real("material.rho", "kg/m^3", "2.48e3", 0.0, inf, "density (Table 1)", true),
+      real("material.mu", "-", "0.5", 0.0, 10.0, "Coulomb friction coefficient (not in the paper; glass-bead value)"),
+      // contact law
+      real("contact.chi", "%", "1.0", 0.0, 50.0, "adhesion strength: d0 = chi/100 (a_i + a_j) (section 2)"),
+      real("contact.eta_n", "kg/s", "8.0e-5", 0.0, inf, "normal viscosity, eq. (1) (Table 1)"),
+      real("contact.eta_s", "kg/s", "5.0e-5", 0.0, inf, "tangential viscosity, eq. (2) (Table 1)"),
+      real("contact.s", "-", "0.41", 0.0, 10.0, "K_s / K_n, eq. (2)"),
+      choice("contact.friction_cap", "\"magnitude\"", {"magnitude", "shifted"},
+             "Coulomb cap: mu |f_n| or mu (f_n + k_H d0^1.5)"),
+      choice("contact.branch", "\"velocity\"", {"velocity", "unloading"},
+             "departure branch: dd/dt < 0, or overlap below its maximum"),
+      // time step
+      {"time.dt", ParamKind::RealOrAuto, "s", "\"auto\"", 0.0, 1.0, {}, "time step, or \"auto\"", true},
+      real("time.safety", "-", "0.02", 0.0, 0.2, "auto dt as a fraction of the stiffest contact period", true),
+      real("time.overlap_factor", "-", "2.0", 0.0, 100.0, "auto dt: largest overlap expected, in units of d0"),
+      real("time.overlap_floor", "%", "1.0", 0.0, 50.0, "auto dt: lower bound of that overlap, % of the diameter",
+           true),
+      // neighbour search
+      real("neighbor.skin", "-", "0.1", 0.0, 2.0, "neighbour skin in mean diameters", true),
+      integer("neighbor.sort_every", "-", "1", 0, 1e9, "spatial sort every N list rebuilds (0: never)"),
+      // output
+      integer("output.trajectory_every", "steps", "0", 0, 1e12, "trajectory.csv every N steps (0: off)"),
+      integer("output.progress_every", "steps", "0", 0, 1e12, "plain progress line every N steps (0: automatic)"),
+      // stages: a free flight of given duration
+      real("stage.free.duration", "s", "", 0.0, inf, "duration of the free stage", true),
+  };
+  return t;
+}
+}  // namespace
+
+const std::vector<ParamSpec>& parameter_table() {
+  static const std::vector<ParamSpec> t = make_table();
+  return t;
+}
+
+const ParamSpec* find_param(std::string_view key) {
+  for (const auto& s : parameter_table())
+    if (s.key == key) return &s;
+  return nullptr;
+}
+
+std::vector<std::string> stage_types() {
+  std::set<std::string> types;
+  for (const auto& s : parameter_table())
+    if (s.key.rfind("stage.", 0) == 0) {
+      const auto rest = s.key.substr(6);
+      types.insert(rest.substr(0, rest.find('.')));
+    }
+  return {types.begin(), types.end()};
+}
+
+namespace {
+template <class T>
+const T& get_as(const std::map<std::string, ParamValue>& m, const std::string& k, const char* what) {
+  const auto it = m.find(k);
+  if (it == m.end()) throw ConfigError(fmt::format("parameter '{}' is not set", k));
+  if (const T* v = std::get_if<T>(&it->second)) return *v;
+  throw ConfigError(fmt::format("parameter '{}' is not {}", k, what));
+}
+}  // namespace
+
+double StageConfig::real(const std::string& k) const { return get_as<double>(values, k, "a number"); }
+std::int64_t StageConfig::integer(const std::string& k) const { return get_as<std::int64_t>(values, k, "an integer"); }
+bool StageConfig::flag(const std::string& k) const { return get_as<bool>(values, k, "a boolean"); }
+std::string StageConfig::text(const std::string& k) const { return get_as<std::string>(values, k, "a string"); }
+
+double ParamSet::real(const std::string& k) const { return get_as<double>(values, k, "a number"); }
+std::int64_t ParamSet::integer(const std::string& k) const { return get_as<std::int64_t>(values, k, "an integer"); }
+bool ParamSet::flag(const std::string& k) const { return get_as<bool>(values, k, "a boolean"); }
+std::string ParamSet::text(const std::string& k) const { return get_as<std::string>(values, k, "a string"); }
+std::array<double, 2> ParamSet::range(const std::string& k) const {
+  return get_as<std::array<double, 2>>(values, k, "a [lo, hi] pair");
+}
+bool ParamSet::is_auto(const std::string& k) const {
+  const auto it = values.find(k);
+  return it != values.end() && std::holds_alternative<std::string>(it->second);
+}
+
+std::string to_toml_literal(const ParamValue& v) {
+  struct V {
+    std::string operator()(double d) const { return fmt::format("{:.17g}", d).find_first_of(".eEn") == std::string::npos
+                                                        ? fmt::format("{:.17g}.0", d)
+                                                        : fmt::format("{:.17g}", d); }
+    std::string operator()(std::int64_t i) const { return fmt::format("{}", i); }
+    std::string operator()(bool b) const { return b ? "true" : "false"; }
+    std::string operator()(const std::string& s) const {
+      std::string o = "\"";
+      for (char c : s) {
+        if (c == '"' || c == '\\') o += '\\';
+        o += c;
+      }
+      return o + "\"";
+    }
+    std::string operator()(const std::array<double, 2>& a) const {
+      return "[" + (*this)(a[0]) + ", " + (*this)(a[1]) + "]";
+    }
+  };
+  return std::visit(V{}, v);
+}
+
+static std::string bounds_text(const ParamSpec& s) {
+  return fmt::format("{}{}, {}]", s.lo_open ? "(" : "[", s.lo, s.hi);
+}
+
+ParamValue check_value(const ParamSpec& s, const ParamValue& v, const std::string& where) {
+  auto in_range = [&](double x) {
+    if (!std::isfinite(x) || x < s.lo || x > s.hi || (s.lo_open && x == s.lo))
+      throw ConfigError(fmt::format("{}: '{}' = {} is out of range {} {}", where, s.key, x, bounds_text(s), s.unit));
+    return x;
+  };
+  switch (s.kind) {
+    case ParamKind::Real:
+    case ParamKind::RealOrAuto:
+      if (const auto* d = std::get_if<double>(&v)) return in_range(*d);
+      if (const auto* i = std::get_if<std::int64_t>(&v)) return in_range(static_cast<double>(*i));
+      if (s.kind == ParamKind::RealOrAuto)
+        if (const auto* t = std::get_if<std::string>(&v); t && *t == "auto") return std::string("auto");
+      throw ConfigError(fmt::format("{}: '{}' must be a number{} ({})", where, s.key,
+                                    s.kind == ParamKind::RealOrAuto ? " or \"auto\"" : "", s.help));
+    case ParamKind::Integer:
+      if (const auto* i = std::get_if<std::int64_t>(&v)) {
+        in_range(static_cast<double>(*i));
+        return *i;
+      }
+      throw ConfigError(fmt::format("{}: '{}' must be an integer ({})", where, s.key, s.help));
+    case ParamKind::Bool:
+      if (std::holds_alternative<bool>(v)) return v;
+      throw ConfigError(fmt::format("{}: '{}' must be true or false ({})", where, s.key, s.help));
+    case ParamKind::Text:
+      if (std::holds_alternative<std::string>(v)) return v;
+      throw ConfigError(fmt::format("{}: '{}' must be a string ({})", where, s.key, s.help));
+    case ParamKind::Choice:
+      if (const auto* t = std::get_if<std::string>(&v)) {
+        if (std::find(s.choices.begin(), s.choices.end(), *t) != s.choices.end()) return v;
+        throw ConfigError(fmt::format("{}: '{}' = \"{}\" is not one of: {}", where, s.key, *t,
+                                      fmt::join(s.choices, ", ")));
+      }
+      throw ConfigError(fmt::format("{}: '{}' must be one of: {}", where, s.key, fmt::join(s.choices, ", ")));
+    case ParamKind::Range:
+      if (const auto* a = std::get_if<std::array<double, 2>>(&v)) {
+        if (!((*a)[0] < (*a)[1]) && !((*a)[0] == 0.0 && (*a)[1] == 0.0))
+          throw ConfigError(fmt::format("{}: '{}' = [{}, {}] needs lo < hi", where, s.key, (*a)[0], (*a)[1]));
+        return v;
+      }
+      throw ConfigError(fmt::format("{}: '{}' must be a pair [lo, hi] of numbers ({})", where, s.key, s.help));
+  }
+  return v;
+}
+
+std::vector<std::string> nearest_keys(std::string_view key, const std::vector<std::string>& known) {
+  auto dist = [](std::string_view a, std::string_view b) {
+    std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      cur[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j)
+        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      std::swap(prev, cur);
+    }
+    return prev[b.size()];
+  };
+  std::vector<std::pair<std::size_t, std::string>> d;
+  for (const auto& k : known) d.emplace_back(dist(key, k), k);
+  std::sort(d.begin(), d.end());
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < d.size() && i < 3; ++i) out.push_back(d[i].second);
+  return out;
+}
+
+}  // namespace crumble

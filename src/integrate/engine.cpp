@@ -1,0 +1,209 @@
+#include "integrate/engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "contact/pair_kernel.hpp"
+#include "core/reduce.hpp"
+
+namespace crumble {
+
+void Engine::init() {
+  if (p.size() == 0) throw std::runtime_error("engine: no particles");
+  max_radius_ = *std::max_element(p.radius.begin(), p.radius.end());
+  const double cutoff = 2.0 * max_radius_ + set.skin;
+  if (box.lx() < 2.0 * cutoff)
+    throw std::runtime_error(fmt::format("box width {:.4g} m is below twice the interaction range {:.4g} m", box.lx(),
+                                         cutoff));
+  if (box.periodic_y && box.ly() < 2.0 * cutoff)
+    throw std::runtime_error(fmt::format("periodic box height {:.4g} m is below twice the interaction range {:.4g} m",
+                                         box.ly(), cutoff));
+  rigid.mass = 0.0;
+  has_rigid = false;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.group_of(i) == Group::Rigid) {
+      rigid.mass += p.mass[i];
+      has_rigid = true;
+    }
+  rebuild();
+  compute_forces();
+}
+
+void Engine::wrap_positions() {
+  const std::size_t n = p.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    p.x[i] = box.wrap_x(p.x[i]);
+    p.y[i] = box.wrap_y(p.y[i]);
+  }
+}
+
+void Engine::rebuild() {
+  wrap_positions();
+  const double cell = 2.0 * max_radius_ + set.skin;
+  if (set.sort_every > 0 && rebuilds % set.sort_every == 0 && set.kernel == KernelKind::Fast) {
+    // Spatial sort: order powders by cell for locality; history follows by id.
+    cells_.build(p, box, cell);
+    p.permute(cells_.items);
+  }
+  cells_.build(p, box, cell);
+  if (set.kernel == KernelKind::Fast) cl_.build(p, box, cells_, set.skin, cp);
+  x0_ = p.x;
+  y0_ = p.y;
+  rigid_y0_ = rigid.y_disp;
+  ++rebuilds;
+}
+
+bool Engine::needs_rebuild() const {
+  if (set.kernel == KernelKind::Reference) return false;
+  const std::size_t n = p.size();
+  const double lim = 0.25 * set.skin * set.skin;  // (skin/2)^2
+  int over = 0;
+#pragma omp parallel for schedule(static) reduction(| : over)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = p.x[i] - x0_[i], dy = p.y[i] - y0_[i];
+    over |= (dx * dx + dy * dy > lim) ? 1 : 0;
+  }
+  return over != 0;
+}
+
+void Engine::wall_forces() {
+  if (walls.empty()) return;
+  const std::size_t n = p.size();
+  for (auto& w : walls) {
+    const double sign = w.top ? 1.0 : -1.0;  // wall normal into the wall
+    const auto tot = deterministic_sum<2>(n, [&](std::size_t i, std::array<double, 2>& acc) {
+      if (p.group_of(i) != Group::Free) return;
+      const double d = w.top ? p.y[i] + p.radius[i] - w.y : w.y - (p.y[i] - p.radius[i]);
+      if (d <= 0.0) return;
+      const double kH = Hertz::k_H_wall(cp.hertz, p.radius[i]);
+      const double ddot = sign * (p.vy[i] - w.vy);
+      const double f = NormalDamping::f_in(Hertz::elastic(kH, d, std::sqrt(d)), cp.eta_n, ddot);
+      p.fy[i] -= sign * f;
+      acc[0] += f;
+      acc[1] += 1.0;
+    });
+    w.contact_force = tot[0];
+    w.contacts = static_cast<std::uint32_t>(tot[1]);
+  }
+}
+
+void Engine::compute_forces() {
+  if (set.kernel == KernelKind::Fast) {
+    touching = pair_forces(p, box, cl_, cp, set.dt);
+    gather_forces(p, cl_);
+  } else {
+    touching = ref_.compute(p, box, cp, set.dt);
+  }
+  wall_forces();
+  if (has_rigid) {
+    const auto f = deterministic_sum<2>(p.size(), [&](std::size_t i, std::array<double, 2>& acc) {
+      if (p.group_of(i) != Group::Rigid) return;
+      acc[0] += p.fx[i];
+      acc[1] += p.fy[i];
+    });
+    rigid.fx = f[0];
+    rigid.fy = f[1];
+  }
+}
+
+void Engine::kick(double h) {
+  const std::size_t n = p.size();
+  const double vx_r = rigid.vx;
+  if (has_rigid && rigid.free_y) rigid.vy += h * (rigid.fy - rigid.pressure * box.lx()) / rigid.mass;
+  const double vy_r = has_rigid && rigid.free_y ? rigid.vy : 0.0;
+#pragma omp parallel for simd schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint8_t g = p.group[i];
+    const bool free = g == static_cast<std::uint8_t>(Group::Free);
+    const bool rig = g == static_cast<std::uint8_t>(Group::Rigid);
+    const double vx = p.vx[i] + h * p.fx[i] * p.inv_mass[i];
+    const double vy = p.vy[i] + h * p.fy[i] * p.inv_mass[i];
+    const double w = p.omega[i] + h * p.torque[i] * p.inv_inertia[i];
+    p.vx[i] = free ? vx : (rig ? vx_r : 0.0);
+    p.vy[i] = free ? vy : (rig ? vy_r : 0.0);
+    p.omega[i] = free ? w : 0.0;
+  }
+  for (auto& w : walls) {
+    if (!w.movable) continue;
+    const double outward = w.top ? 1.0 : -1.0;
+    w.vy += h * outward * (w.contact_force - w.pressure * box.lx()) / w.mass;
+    if (w.vmax > 0.0) w.vy = std::clamp(w.vy, -w.vmax, w.vmax);
+  }
+}
+
+void Engine::drift() {
+  const std::size_t n = p.size();
+  const double dt = set.dt;
+#pragma omp parallel for simd schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    p.x[i] += dt * p.vx[i];
+    p.y[i] += dt * p.vy[i];
+  }
+  if (has_rigid) {
+    rigid.x_disp += dt * rigid.vx;
+    if (rigid.free_y) rigid.y_disp += dt * rigid.vy;
+  }
+  for (auto& w : walls)
+    if (w.movable) w.y += dt * w.vy;
+}
+
+void Engine::step() {
+  kick(0.5 * set.dt);
+  drift();
+  time += set.dt;
+  ++step_count;
+  if (needs_rebuild()) rebuild();
+  compute_forces();
+  kick(0.5 * set.dt);
+}
+
+Energies Engine::energies() const {
+  const auto s = deterministic_sum<1>(p.size(), [&](std::size_t i, std::array<double, 1>& acc) {
+    if (p.group_of(i) != Group::Free) return;
+    const double inertia = 1.0 / p.inv_inertia[i];
+    acc[0] += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + 0.5 * inertia * p.omega[i] * p.omega[i];
+  });
+  Energies e;
+  e.kinetic = s[0];
+  // Elastic energy over listed pairs (fast) or all pairs (reference).
+  double el = 0.0;
+  auto pair_el = [&](std::size_t a, std::size_t b) {
+    double dx = p.x[b] - p.x[a], dy = p.y[b] - p.y[a];
+    dx += box.image_shift_x(dx);
+    dy += box.image_shift_y(dy);
+    const double r = std::sqrt(dx * dx + dy * dy), sa = p.radius[a] + p.radius[b];
+    if (r < sa) {
+      const double d = sa - r;
+      el += 0.4 * Hertz::k_H(cp.hertz, p.radius[a], p.radius[b]) * d * d * std::sqrt(d);
+    }
+  };
+  if (set.kernel == KernelKind::Fast) {
+    for (std::size_t k = 0; k < cl_.size(); ++k) pair_el(cl_.i[k], cl_.j[k]);
+  } else {
+    for (std::size_t a = 0; a < p.size(); ++a)
+      for (std::size_t b = a + 1; b < p.size(); ++b)
+        if (!(p.group[a] == p.group[b] && p.group_of(a) != Group::Free)) pair_el(a, b);
+  }
+  for (const auto& w : walls)
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double d = w.top ? p.y[i] + p.radius[i] - w.y : w.y - (p.y[i] - p.radius[i]);
+      if (d > 0.0) el += 0.4 * Hertz::k_H_wall(cp.hertz, p.radius[i]) * d * d * std::sqrt(d);
+    }
+  e.elastic = el;
+  return e;
+}
+
+std::array<double, 2> Engine::momentum() const {
+  return deterministic_sum<2>(p.size(), [&](std::size_t i, std::array<double, 2>& acc) {
+    if (p.group_of(i) != Group::Free) return;
+    acc[0] += p.mass[i] * p.vx[i];
+    acc[1] += p.mass[i] * p.vy[i];
+  });
+}
+
+}  // namespace crumble

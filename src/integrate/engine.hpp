@@ -1,0 +1,81 @@
+#pragma once
+// The DEM engine: particles, contacts, walls and the gray rigid layer advanced by
+// velocity Verlet. Forces at the half-step velocities (standard DEM practice).
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "contact/contact_law.hpp"
+#include "contact/reference_kernel.hpp"
+#include "core/box.hpp"
+#include "core/particles.hpp"
+#include "neighbor/cell_list.hpp"
+#include "neighbor/contact_list.hpp"
+#include "walls/flat_wall.hpp"
+#include "walls/rigid_layer.hpp"
+
+namespace crumble {
+
+enum class KernelKind { Fast, Reference };
+
+struct EngineSettings {
+  double dt = 1e-8;        // [s]
+  double skin = 1e-5;      // neighbour skin [m]
+  int sort_every = 1;      // spatial sort every N list rebuilds (0 = never)
+  KernelKind kernel = KernelKind::Fast;
+};
+
+struct Energies {
+  double kinetic = 0.0;     // translational + rotational of free powders [J]
+  double elastic = 0.0;     // Hertz potential (2/5) k_H d^(5/2), pairs and walls [J]
+};
+
+class Engine {
+ public:
+  Particles p;
+  Box box;
+  ContactParams cp;
+  EngineSettings set;
+  std::vector<FlatWall> walls;
+  RigidLayer rigid;
+  bool has_rigid = false;
+
+  double time = 0.0;
+  std::int64_t step_count = 0;
+  std::int64_t rebuilds = 0;
+  std::size_t touching = 0;   // touching powder pairs after the last force pass
+
+  // Builds lists and the first forces. Call after particles, box and walls are set.
+  void init();
+  // One velocity Verlet step.
+  void step();
+  void run(std::int64_t n) {
+    for (std::int64_t k = 0; k < n; ++k) step();
+  }
+  // Forces a neighbour-list rebuild (e.g. after changing positions by hand).
+  void rebuild();
+
+  const ContactList& contacts() const { return cl_; }
+  ContactList& contacts_mut() { return cl_; }
+  Energies energies() const;
+  // Total momentum of free powders [kg m/s].
+  std::array<double, 2> momentum() const;
+  // Wraps particle positions into the box (positions drift out between rebuilds).
+  void wrap_positions();
+
+ private:
+  void compute_forces();
+  void wall_forces();
+  void kick(double h);  // v += h F/m (free), rigid body vy += h F/M
+  void drift();         // x += dt v
+  bool needs_rebuild() const;
+
+  CellList cells_;
+  ContactList cl_;
+  ReferenceKernel ref_;
+  std::vector<double> x0_, y0_;  // positions at the last rebuild
+  double rigid_y0_ = 0.0;
+  double max_radius_ = 0.0;
+};
+
+}  // namespace crumble

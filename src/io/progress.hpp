@@ -1,0 +1,24 @@
+#pragma once
+// Progress of a long stage: one updating line with percent and ETA on a terminal,
+// plain periodic lines otherwise.
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+namespace crumble {
+
+class Progress {
+ public:
+  // total <= 0: unknown length (no percent or ETA, only counts).
+  Progress(std::string stage, std::int64_t total, std::int64_t plain_every = 0);
+  void update(std::int64_t done, const std::string& extra = "");
+  void finish(const std::string& extra = "");
+
+ private:
+  std::string stage_;
+  std::int64_t total_, every_, last_ = 0;
+  bool tty_;
+  std::chrono::steady_clock::time_point t0_, last_print_;
+};
+
+}  // namespace crumble

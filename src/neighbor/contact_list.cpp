@@ -1,0 +1,126 @@
+#include "neighbor/contact_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <omp.h>
+
+namespace crumble {
+
+namespace {
+std::uint64_t pair_key(std::int64_t a, std::int64_t b) {
+  const auto lo = static_cast<std::uint64_t>(std::min(a, b));
+  const auto hi = static_cast<std::uint64_t>(std::max(a, b));
+  return (lo << 32) | hi;
+}
+
+bool skip_pair(std::uint8_t gi, std::uint8_t gj) {
+  return gi == gj && gi != static_cast<std::uint8_t>(Group::Free);
+}
+}  // namespace
+
+void ContactList::build(const Particles& p, const Box& box, const CellList& cells, double skin,
+                        const ContactParams& cp) {
+  const std::size_t n = p.size();
+  if (n >= (std::size_t{1} << 32)) throw std::runtime_error("too many particles for 32-bit pair indices");
+
+  // Old history, keyed by particle ids, sorted for lookup.
+  struct Old {
+    std::uint64_t key;
+    double ds, dmax;
+  };
+  std::vector<Old> old;
+  old.reserve(size());
+  for (std::size_t k = 0; k < size(); ++k)
+    if (ds[k] != 0.0 || dmax[k] != 0.0) old.push_back({pair_key(p.id[i[k]], p.id[j[k]]), ds[k], dmax[k]});
+  std::sort(old.begin(), old.end(), [](const Old& a, const Old& b) { return a.key < b.key; });
+
+  const double lx = box.lx(), ly = box.ly();
+  // Visits the candidate partners of particle a (index order > a), in a fixed order.
+  auto visit = [&](std::uint32_t a, auto&& emit) {
+    int st[9];
+    const int m = cells.stencil(static_cast<int>(cells.cell_of[a]), box.periodic_y, st);
+    const double xa = p.x[a], ya = p.y[a], ra = p.radius[a] + skin;
+    for (int s = 0; s < m; ++s) {
+      for (std::uint32_t q = cells.start[st[s]]; q < cells.start[st[s] + 1]; ++q) {
+        const std::uint32_t b = cells.items[q];
+        if (b <= a || skip_pair(p.group[a], p.group[b])) continue;
+        double dx = p.x[b] - xa, dy = p.y[b] - ya;
+        const double ix = -std::nearbyint(dx / lx);
+        const double iy = box.periodic_y ? -std::nearbyint(dy / ly) : 0.0;
+        dx += ix * lx;
+        dy += iy * ly;
+        const double rc = ra + p.radius[b];
+        if (dx * dx + dy * dy < rc * rc) emit(b, static_cast<std::int8_t>(ix), static_cast<std::int8_t>(iy));
+      }
+    }
+  };
+
+  // Pass 1: count per particle; pass 2: fill. Same order for any thread count.
+  istart.assign(n + 1, 0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < n; ++a) {
+    std::uint32_t c = 0;
+    visit(static_cast<std::uint32_t>(a), [&](std::uint32_t, std::int8_t, std::int8_t) { ++c; });
+    istart[a + 1] = c;
+  }
+  for (std::size_t a = 0; a < n; ++a) istart[a + 1] += istart[a];
+  const std::size_t np = istart[n];
+  i.resize(np);
+  j.resize(np);
+  imx.resize(np);
+  imy.resize(np);
+  kh.resize(np);
+  pull.resize(np);
+  ds.resize(np);
+  dmax.resize(np);
+  fx.assign(np, 0.0);
+  fy.assign(np, 0.0);
+  fs.assign(np, 0.0);
+  touching.assign(np, 0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t a = 0; a < n; ++a) {
+    std::uint32_t k = istart[a];
+    visit(static_cast<std::uint32_t>(a), [&](std::uint32_t b, std::int8_t ix, std::int8_t iy) {
+      i[k] = static_cast<std::uint32_t>(a);
+      j[k] = b;
+      imx[k] = ix;
+      imy[k] = iy;
+      const double ai = p.radius[a], aj = p.radius[b];
+      kh[k] = Hertz::k_H(cp.hertz, ai, aj);
+      pull[k] = cp.chi > 0.0 ? PaperAdhesion::pull(kh[k], PaperAdhesion::d0(cp.chi, ai, aj)) : 0.0;
+      const std::uint64_t key = pair_key(p.id[a], p.id[b]);
+      auto it = std::lower_bound(old.begin(), old.end(), key, [](const Old& o, std::uint64_t v) { return o.key < v; });
+      if (it != old.end() && it->key == key) {
+        ds[k] = it->ds;
+        dmax[k] = it->dmax;
+      } else {
+        ds[k] = 0.0;
+        dmax[k] = 0.0;
+      }
+      ++k;
+    });
+  }
+
+  // Transposed index: pairs by j, in increasing pair order (counting sort).
+  jstart.assign(n + 1, 0);
+  for (std::size_t k = 0; k < np; ++k) ++jstart[j[k] + 1];
+  for (std::size_t a = 0; a < n; ++a) jstart[a + 1] += jstart[a];
+  jpairs.resize(np);
+  std::vector<std::uint32_t> fill(jstart.begin(), jstart.end() - 1);
+  for (std::size_t k = 0; k < np; ++k) jpairs[fill[j[k]]++] = static_cast<std::uint32_t>(k);
+}
+
+bool ContactList::find_history(const Particles& p, std::int64_t a, std::int64_t b, ContactHistory& h) const {
+  for (std::size_t k = 0; k < size(); ++k) {
+    const auto ia = p.id[i[k]], ib = p.id[j[k]];
+    if ((ia == a && ib == b) || (ia == b && ib == a)) {
+      h = {ds[k], dmax[k]};
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace crumble

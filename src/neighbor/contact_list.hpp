@@ -1,0 +1,39 @@
+#pragma once
+// Flat half list of candidate pairs (within a_i + a_j + skin), one entry per pair, with
+// the contact history stored beside it. History is keyed by particle ids, so it
+// survives rebuilds, spatial re-sorting and periodic wrap.
+#include <cstdint>
+#include <vector>
+
+#include "contact/contact_law.hpp"
+#include "core/box.hpp"
+#include "core/particles.hpp"
+#include "neighbor/cell_list.hpp"
+
+namespace crumble {
+
+struct ContactList {
+  // Pair arrays (structure of arrays), ordered by i.
+  std::vector<std::uint32_t> i, j;
+  std::vector<std::int8_t> imx, imy;  // periodic image of j: add imx*lx, imy*ly to x_j, y_j
+  std::vector<double> kh, pull;       // per-pair constants k_H, k_H d0^(3/2)
+  std::vector<double> ds, dmax;       // history (ContactHistory)
+  std::vector<double> fx, fy, fs;     // kernel outputs: force on i, tangential magnitude
+  std::vector<std::uint8_t> touching; // kernel output: d > 0 this step
+
+  // CSR: pairs with i == k are [istart[k], istart[k+1]); pairs with j == k are
+  // jpairs[jstart[k] .. jstart[k+1]).
+  std::vector<std::uint32_t> istart, jstart, jpairs;
+
+  std::size_t size() const { return i.size(); }
+
+  // Rebuilds from the cell list; carries ds/dmax of pairs still listed. Pairs within
+  // the fixed group or within the rigid group are left out (their forces cancel or
+  // do nothing).
+  void build(const Particles& p, const Box& box, const CellList& cells, double skin, const ContactParams& cp);
+
+  // Looks up the history of the pair of particle ids (a, b); false if absent.
+  bool find_history(const Particles& p, std::int64_t a, std::int64_t b, ContactHistory& h) const;
+};
+
+}  // namespace crumble
