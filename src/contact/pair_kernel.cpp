@@ -1,5 +1,7 @@
 #include "contact/pair_kernel.hpp"
 
+#include "core/reduce.hpp"
+
 #include <cmath>
 
 namespace crumble {
@@ -31,7 +33,7 @@ std::size_t pair_forces_impl(const Particles& p, const Box& box, ContactList& cl
   std::uint8_t* __restrict TOUCH = cl.touching.data();
   const ContactParams c = cp;
   std::size_t count = 0;
-#pragma omp parallel for simd schedule(static) reduction(+ : count)
+#pragma omp parallel for simd schedule(static) reduction(+ : count) if (np > parallel_min)
   for (std::size_t k = 0; k < np; ++k) {
     const std::uint32_t a = I[k], b = J[k];
     const double dx = X[b] + IMX[k] * lx - X[a];
@@ -81,7 +83,7 @@ void gather_forces(Particles& p, const ContactList& cl) {
   double* __restrict PFY = p.fy.data();
   double* __restrict PT = p.torque.data();
   const double* __restrict R = p.radius.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > parallel_min)
   for (std::size_t a = 0; a < n; ++a) {
     double fx = 0.0, fy = 0.0, ts = 0.0;
     for (std::uint32_t k = IS[a]; k < IS[a + 1]; ++k) {

@@ -119,9 +119,10 @@ bool ParamSet::is_auto(const std::string& k) const {
 
 std::string to_toml_literal(const ParamValue& v) {
   struct V {
-    std::string operator()(double d) const { return fmt::format("{:.17g}", d).find_first_of(".eEn") == std::string::npos
-                                                        ? fmt::format("{:.17g}.0", d)
-                                                        : fmt::format("{:.17g}", d); }
+    std::string operator()(double d) const {
+      const std::string s = fmt::format("{}", d);  // shortest text that reads back to d
+      return s.find_first_of(".eEn") == std::string::npos ? s + ".0" : s;
+    }
     std::string operator()(std::int64_t i) const { return fmt::format("{}", i); }
     std::string operator()(bool b) const { return b ? "true" : "false"; }
     std::string operator()(const std::string& s) const {

@@ -14,7 +14,7 @@ template <std::size_t M, class F>
 std::array<double, M> deterministic_sum(std::size_t n, F&& f) {
   const std::size_t nb = (n + reduce_block - 1) / reduce_block;
   std::vector<std::array<double, M>> part(nb);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nb > 2)
   for (std::size_t b = 0; b < nb; ++b) {
     std::array<double, M> acc{};
     const std::size_t e = (b + 1) * reduce_block < n ? (b + 1) * reduce_block : n;
@@ -27,4 +27,9 @@ std::array<double, M> deterministic_sum(std::size_t n, F&& f) {
   return tot;
 }
 
+}  // namespace crumble
+
+namespace crumble {
+// Loops shorter than this run on one thread: a parallel region costs more than it saves.
+inline constexpr std::size_t parallel_min = 4096;
 }  // namespace crumble

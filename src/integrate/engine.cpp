@@ -35,7 +35,7 @@ void Engine::init() {
 
 void Engine::wrap_positions() {
   const std::size_t n = p.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > parallel_min)
   for (std::size_t i = 0; i < n; ++i) {
     p.x[i] = box.wrap_x(p.x[i]);
     p.y[i] = box.wrap_y(p.y[i]);
@@ -47,6 +47,7 @@ void Engine::rebuild() {
   const double cell = 2.0 * max_radius_ + set.skin;
   if (set.sort_every > 0 && rebuilds % set.sort_every == 0 && set.kernel == KernelKind::Fast) {
     // Spatial sort: order powders by cell for locality; history follows by id.
+    cl_.save_history(p);
     cells_.build(p, box, cell);
     p.permute(cells_.items);
   }
@@ -63,7 +64,7 @@ bool Engine::needs_rebuild() const {
   const std::size_t n = p.size();
   const double lim = 0.25 * set.skin * set.skin;  // (skin/2)^2
   int over = 0;
-#pragma omp parallel for schedule(static) reduction(| : over)
+#pragma omp parallel for schedule(static) reduction(| : over) if (n > parallel_min)
   for (std::size_t i = 0; i < n; ++i) {
     const double dx = p.x[i] - x0_[i], dy = p.y[i] - y0_[i];
     over |= (dx * dx + dy * dy > lim) ? 1 : 0;
@@ -116,7 +117,7 @@ void Engine::kick(double h) {
   const double vx_r = rigid.vx;
   if (has_rigid && rigid.free_y) rigid.vy += h * (rigid.fy - rigid.pressure * box.lx()) / rigid.mass;
   const double vy_r = has_rigid && rigid.free_y ? rigid.vy : 0.0;
-#pragma omp parallel for simd schedule(static)
+#pragma omp parallel for simd schedule(static) if (n > parallel_min)
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t g = p.group[i];
     const bool free = g == static_cast<std::uint8_t>(Group::Free);
@@ -139,7 +140,7 @@ void Engine::kick(double h) {
 void Engine::drift() {
   const std::size_t n = p.size();
   const double dt = set.dt;
-#pragma omp parallel for simd schedule(static)
+#pragma omp parallel for simd schedule(static) if (n > parallel_min)
   for (std::size_t i = 0; i < n; ++i) {
     p.x[i] += dt * p.vx[i];
     p.y[i] += dt * p.vy[i];

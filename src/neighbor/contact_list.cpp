@@ -1,5 +1,7 @@
 #include "neighbor/contact_list.hpp"
 
+#include "core/reduce.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -20,21 +22,21 @@ bool skip_pair(std::uint8_t gi, std::uint8_t gj) {
 }
 }  // namespace
 
+void ContactList::save_history(const Particles& p) {
+  saved_.clear();
+  for (std::size_t k = 0; k < size(); ++k)
+    if (ds[k] != 0.0 || dmax[k] != 0.0) saved_.push_back({pair_key(p.id[i[k]], p.id[j[k]]), ds[k], dmax[k]});
+  std::sort(saved_.begin(), saved_.end(), [](const Saved& a, const Saved& b) { return a.key < b.key; });
+  saved_valid_ = true;
+}
+
 void ContactList::build(const Particles& p, const Box& box, const CellList& cells, double skin,
                         const ContactParams& cp) {
   const std::size_t n = p.size();
   if (n >= (std::size_t{1} << 32)) throw std::runtime_error("too many particles for 32-bit pair indices");
-
-  // Old history, keyed by particle ids, sorted for lookup.
-  struct Old {
-    std::uint64_t key;
-    double ds, dmax;
-  };
-  std::vector<Old> old;
-  old.reserve(size());
-  for (std::size_t k = 0; k < size(); ++k)
-    if (ds[k] != 0.0 || dmax[k] != 0.0) old.push_back({pair_key(p.id[i[k]], p.id[j[k]]), ds[k], dmax[k]});
-  std::sort(old.begin(), old.end(), [](const Old& a, const Old& b) { return a.key < b.key; });
+  if (!saved_valid_) save_history(p);
+  saved_valid_ = false;
+  const auto& old = saved_;
 
   const double lx = box.lx(), ly = box.ly();
   // Visits the candidate partners of particle a (index order > a), in a fixed order.
@@ -59,7 +61,7 @@ void ContactList::build(const Particles& p, const Box& box, const CellList& cell
 
   // Pass 1: count per particle; pass 2: fill. Same order for any thread count.
   istart.assign(n + 1, 0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > parallel_min)
   for (std::size_t a = 0; a < n; ++a) {
     std::uint32_t c = 0;
     visit(static_cast<std::uint32_t>(a), [&](std::uint32_t, std::int8_t, std::int8_t) { ++c; });
@@ -79,7 +81,7 @@ void ContactList::build(const Particles& p, const Box& box, const CellList& cell
   fy.assign(np, 0.0);
   fs.assign(np, 0.0);
   touching.assign(np, 0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > parallel_min)
   for (std::size_t a = 0; a < n; ++a) {
     std::uint32_t k = istart[a];
     visit(static_cast<std::uint32_t>(a), [&](std::uint32_t b, std::int8_t ix, std::int8_t iy) {
@@ -91,7 +93,7 @@ void ContactList::build(const Particles& p, const Box& box, const CellList& cell
       kh[k] = Hertz::k_H(cp.hertz, ai, aj);
       pull[k] = cp.chi > 0.0 ? PaperAdhesion::pull(kh[k], PaperAdhesion::d0(cp.chi, ai, aj)) : 0.0;
       const std::uint64_t key = pair_key(p.id[a], p.id[b]);
-      auto it = std::lower_bound(old.begin(), old.end(), key, [](const Old& o, std::uint64_t v) { return o.key < v; });
+      auto it = std::lower_bound(old.begin(), old.end(), key, [](const Saved& o, std::uint64_t v) { return o.key < v; });
       if (it != old.end() && it->key == key) {
         ds[k] = it->ds;
         dmax[k] = it->dmax;

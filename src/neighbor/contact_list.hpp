@@ -32,8 +32,20 @@ struct ContactList {
   // do nothing).
   void build(const Particles& p, const Box& box, const CellList& cells, double skin, const ContactParams& cp);
 
+  // Keys the current history by particle ids. Call before particles are reordered;
+  // build() calls it itself when it was not called since the last build.
+  void save_history(const Particles& p);
+
   // Looks up the history of the pair of particle ids (a, b); false if absent.
   bool find_history(const Particles& p, std::int64_t a, std::int64_t b, ContactHistory& h) const;
+
+ private:
+  struct Saved {
+    std::uint64_t key;
+    double ds, dmax;
+  };
+  std::vector<Saved> saved_;
+  bool saved_valid_ = false;
 };
 
 }  // namespace crumble

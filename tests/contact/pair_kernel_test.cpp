@@ -1,0 +1,80 @@
+// The fast path (flat list, SIMD loop, gather) against the plain reference kernel,
+// and bitwise determinism across thread counts.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cstring>
+
+#include "protocol/bench_system.hpp"
+#include "support/engine_builders.hpp"
+
+using namespace crumble;
+using namespace crumble::test;
+
+namespace {
+void setup(Engine& e, KernelKind k, double chi) {
+  random_packing(e, 14, 12, 1e-4, 0.03, 0.3, 11, false, 1.99, 0.01);
+  e.cp = paper_contact(chi, 8e-5, 5e-5);
+  e.set.dt = 1e-8;
+  e.set.skin = 1e-6;  // rebuilds (and re-sorts) every few dozen steps
+  e.set.kernel = k;
+  e.walls = {FlatWall{0.0, 0, false}, FlatWall{e.box.yhi, 0, true}};
+  e.init();
+}
+}  // namespace
+
+TEST(PairKernel, FastPathMatchesReference) {
+  for (double chi : {0.0, 2.0}) {
+    Engine fast, ref;
+    setup(fast, KernelKind::Fast, chi);
+    setup(ref, KernelKind::Reference, chi);
+    EXPECT_EQ(fast.touching, ref.touching);
+    for (int k = 0; k < 6; ++k) {
+      fast.run(100);
+      ref.run(100);
+    }
+    ASSERT_GT(fast.rebuilds, 1);
+    // Compare by id (the fast path re-sorts). Tolerance: summation order differs, and
+    // the adhesion branch can flip on a rounding difference; 1e-9 of a radius.
+    std::vector<std::size_t> at(fast.p.size());
+    for (std::size_t i = 0; i < fast.p.size(); ++i) at[fast.p.id[i]] = i;
+    double worst = 0;
+    for (std::size_t r = 0; r < ref.p.size(); ++r) {
+      const std::size_t f = at[ref.p.id[r]];
+      worst = std::max({worst, std::fabs(fast.box.wrap_x(fast.p.x[f]) - ref.box.wrap_x(ref.p.x[r])),
+                        std::fabs(fast.p.y[f] - ref.p.y[r])});
+    }
+    EXPECT_LT(worst, 1e-13) << "chi " << chi;
+    EXPECT_EQ(fast.touching, ref.touching);
+    EXPECT_GT(fast.touching, 50u);
+  }
+}
+
+TEST(PairKernel, BitwiseIdenticalForOneAndTwoThreads) {
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    Engine e;
+    BenchSpec s;
+    s.per_row = 80;  // 6,400 powders: above parallel_min, so two threads really split the loops
+    s.rows = 80;
+    s.chi = 1.0;
+    s.v_sigma = 0.5;
+    make_bench_system(e, s);
+    e.set.skin = 1e-6;  // many list rebuilds and re-sorts within the run
+    e.init();
+    e.run(600);
+    return e;
+  };
+  const int before = omp_get_max_threads();
+  const Engine a = run(1), b = run(2);
+  omp_set_num_threads(before);
+  ASSERT_GT(a.rebuilds, 1);
+  ASSERT_EQ(a.p.size(), b.p.size());
+  for (auto v : {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy, &Particles::omega}) {
+    const auto& va = a.p.*v;
+    const auto& vb = b.p.*v;
+    EXPECT_EQ(0, std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)));
+  }
+  EXPECT_EQ(a.p.id, b.p.id);
+  EXPECT_EQ(a.contacts().ds, b.contacts().ds);
+}
