@@ -11,6 +11,7 @@ struct RunOptions {
   std::string out_dir;  // empty: runs/<case stem>
   int threads = 0;      // 0: OpenMP default
   bool force = false;
+  std::string resume_dir;  // non-empty: continue this run from its checkpoint
   std::vector<std::string> sets;
 };
 int run_command(const RunOptions& o);
@@ -26,5 +27,7 @@ struct BenchOptions {
 int bench_command(const BenchOptions& o);
 
 int params_command();
+
+int analyze_command(const std::string& dir, const std::vector<std::string>& sets);
 
 }  // namespace crumble

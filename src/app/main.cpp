@@ -1,6 +1,7 @@
 // crumble: command line entry point (CLI11).
 #include <CLI/CLI.hpp>
 
+#include "app/analysis_commands.hpp"
 #include "app/commands.hpp"
 
 int main(int argc, char** argv) {
@@ -10,7 +11,9 @@ int main(int argc, char** argv) {
 
   crumble::RunOptions ro;
   auto* run = app.add_subcommand("run", "run a case: a particle file and stages, or the paper's experiment");
-  run->add_option("case", ro.case_file, "case TOML file")->required()->check(CLI::ExistingFile);
+  run->add_option("case", ro.case_file, "case TOML file")->check(CLI::ExistingFile);
+  run->add_option("--resume", ro.resume_dir, "continue the run in this directory from its last checkpoint")
+      ->check(CLI::ExistingDirectory);
   run->add_option("--out", ro.out_dir, "run directory (default runs/<case name>)");
   run->add_option("--threads", ro.threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
   run->add_flag("--force", ro.force, "overwrite an existing run directory");
@@ -28,6 +31,19 @@ int main(int argc, char** argv) {
 
   auto* params = app.add_subcommand("params", "list every parameter with unit, default, bounds, description");
 
+  std::string an_dir;
+  std::vector<std::string> an_sets;
+  auto* analyze = app.add_subcommand("analyze", "recompute the crack analysis of a finished run (other thresholds)");
+  analyze->add_option("rundir", an_dir, "run directory")->required()->check(CLI::ExistingDirectory);
+  analyze->add_option("--set", an_sets, "analysis.KEY=VALUE (repeatable)");
+
+  std::string bc_csv, bc_domain;
+  bool bc_periodic = false;
+  auto* boxcount = app.add_subcommand("boxcount", "box-counting fractal dimension of points or discs in a CSV");
+  boxcount->add_option("points", bc_csv, "CSV with header x,y and optional radius")->required();
+  boxcount->add_option("--domain", bc_domain, "x0,x1,y0,y1 (default: bounding box)");
+  boxcount->add_flag("--periodic-x", bc_periodic, "periodic in x over the domain width");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -37,5 +53,7 @@ int main(int argc, char** argv) {
   if (*run) return crumble::run_command(ro);
   if (*bench) return crumble::bench_command(bo);
   if (*params) return crumble::params_command();
+  if (*analyze) return crumble::analyze_command(an_dir, an_sets);
+  if (*boxcount) return crumble::boxcount_command(bc_csv, bc_domain, bc_periodic);
   return 2;
 }

@@ -32,6 +32,17 @@ std::vector<ParamSpec> make_table() {
   std::vector<ParamSpec> t = {
       // particles from a file (hand-made cases)
       text("particles.file", "\"\"", "CSV with header x,y,radius,vx,vy,omega[,group], relative to the case file"),
+      // the paper's sample (section 3): a grid of powders with Gaussian radii
+      integer("sample.nx", "-", "0", 0, 1e6, "powders per grid row (0: use particles.file instead)"),
+      integer("sample.ny", "-", "0", 0, 1e6, "grid rows"),
+      real("sample.a0", "m", "1.0e-4", 0.0, 1.0, "mean radius a0 (Table 1)", true),
+      real("sample.delta", "%", "0.0", 0.0, 30.0, "width of the radius distribution: Delta = 100 sigma / a0"),
+      real("sample.truncation", "sigma", "3.0", 0.5, 10.0, "radii drawn again beyond this many sigma"),
+      integer("sample.seed", "-", "1", 0, 9.0e18, "random seed (radii, jitter)"),
+      real("sample.spacing", "-", "1.1", 1.0, 10.0, "grid pitch over the largest possible diameter (> 1: no contacts)",
+           true),
+      real("sample.jitter", "-", "0.02", 0.0, 0.45, "random x,y offset, fraction of the pitch (breaks straight columns)"),
+      real("boundary.layer", "-", "2.0", 0.0, 100.0, "black/gray layer thickness in mean diameters", true),
       // box
       {"box.x", ParamKind::Range, "m", "[0.0, 0.0]", -inf, inf, {}, "x extent [lo, hi], periodic (grid cases: computed)"},
       {"box.y", ParamKind::Range, "m", "[0.0, 0.0]", -inf, inf, {}, "y extent [lo, hi] (grid cases: computed)"},
@@ -62,8 +73,40 @@ std::vector<ParamSpec> make_table() {
       // output
       integer("output.trajectory_every", "steps", "0", 0, 1e12, "trajectory.csv every N steps (0: off)"),
       integer("output.progress_every", "steps", "0", 0, 1e12, "plain progress line every N steps (0: automatic)"),
+      integer("output.timeseries_every", "steps", "1000", 1, 1e12, "timeseries.csv row every N steps"),
+      integer("output.snapshot_every", "steps", "0", 0, 1e12, "VTU + LAMMPS dump snapshot every N steps (0: stage ends only)"),
+      integer("output.checkpoint_every", "steps", "200000", 0, 1e12, "checkpoint every N steps (0: stage ends only)"),
+      integer("output.check_every", "steps", "100", 1, 1e9, "blow-up check (finite values, overlaps) every N steps"),
+      real("output.max_overlap", "-", "0.2", 0.0, 1.0, "blow-up: overlap above this fraction of a_i + a_j", true),
+      // analysis (section 4)
+      integer("analysis.lost_contacts", "-", "1", 1, 100, "crack powder: lost at least this many initial contacts"),
+      integer("analysis.min_cluster", "-", "7", 1, 1e6, "crack clusters smaller than this are removed"),
+      integer("analysis.map_width", "px", "1600", 100, 20000, "crack map PNG width"),
       // stages: a free flight of given duration
       real("stage.free.duration", "s", "", 0.0, inf, "duration of the free stage", true),
+      // stage 1: compression by a flat top wall under pressure P_e (Fig. 2 (1))
+      real("stage.compress.pressure", "N/m", "25.0", 0.0, 1e6, "P_e, wall force per unit width (Table 2)", true),
+      real("stage.compress.wall_mass", "-", "1.0", 0.0, 1e6, "wall mass in units of one grid row of mean powders", true),
+      real("stage.compress.wall_vmax", "m/s", "0.5", 0.0, 1e3, "speed limit of the wall (sets impact speeds)", true),
+      real("stage.compress.rest_ke", "J", "1.0e-12", 0.0, 1.0, "at rest: kinetic energy per powder below this", true),
+      real("stage.compress.rest_wall_speed", "m/s", "1.0e-3", 0.0, 1e3, "at rest: wall speed below this", true),
+      real("stage.compress.max_time", "s", "0.05", 0.0, 1e6, "stop compression after this time even if not at rest", true),
+      integer("stage.compress.check_every", "steps", "1000", 1, 1e9, "rest criteria checked every N steps"),
+      flag("stage.compress.adhesion", "true", "adhesion on during this stage"),
+      // stage 3: relaxation by oscillating shear under P_0 (Fig. 2 (2))
+      real("stage.relax.velocity", "m/s", "0.16", 0.0, 1e3, "V_e, gray speed (Table 2)", true),
+      real("stage.relax.pressure", "N/m", "100.0", 0.0, 1e6, "P_0 on gray (Table 2)"),
+      real("stage.relax.gamma0", "-", "2.35e-2", 0.0, 10.0, "strain amplitude gamma_0 (Table 2)", true),
+      real("stage.relax.cycles", "-", "2.0", 0.0, 1e6, "number of triangle-wave cycles (not in the paper)"),
+      flag("stage.relax.adhesion", "true", "adhesion on during this stage"),
+      // stage 4: fracture by steady shear under P_1 (Fig. 2 (3))
+      real("stage.fracture.velocity", "m/s", "0.16", 0.0, 1e3, "V_e, gray speed (Table 2)", true),
+      real("stage.fracture.pressure", "N/m", "10.0", 0.0, 1e6, "P_1 on gray (Table 2)"),
+      real("stage.fracture.drop_fraction", "-", "0.3", 0.0, 1.0, "fractured: shear force below this fraction of its peak"),
+      real("stage.fracture.hold_strain", "-", "0.02", 0.0, 10.0, "... held over this much strain"),
+      real("stage.fracture.max_strain", "-", "0.3", 0.0, 100.0, "strain limit: stop here if not fractured before", true),
+      integer("stage.fracture.window", "steps", "2000", 1, 1e9, "shear force averaged over windows of N steps"),
+      flag("stage.fracture.adhesion", "true", "adhesion on during this stage"),
   };
   return t;
 }

@@ -9,6 +9,7 @@
 
 #include "contact/pair_kernel.hpp"
 #include "core/reduce.hpp"
+#include "io/binary_stream.hpp"
 
 namespace crumble {
 
@@ -55,7 +56,6 @@ void Engine::rebuild() {
   if (set.kernel == KernelKind::Fast) cl_.build(p, box, cells_, set.skin, cp);
   x0_ = p.x;
   y0_ = p.y;
-  rigid_y0_ = rigid.y_disp;
   ++rebuilds;
 }
 
@@ -101,15 +101,157 @@ void Engine::compute_forces() {
     touching = ref_.compute(p, box, cp, set.dt);
   }
   wall_forces();
-  if (has_rigid) {
-    const auto f = deterministic_sum<2>(p.size(), [&](std::size_t i, std::array<double, 2>& acc) {
-      if (p.group_of(i) != Group::Rigid) return;
-      acc[0] += p.fx[i];
-      acc[1] += p.fy[i];
-    });
-    rigid.fx = f[0];
-    rigid.fy = f[1];
+  rigid_sums();
+}
+
+void Engine::rigid_sums() {
+  if (!has_rigid) return;
+  const auto f = deterministic_sum<2>(p.size(), [&](std::size_t i, std::array<double, 2>& acc) {
+    if (p.group_of(i) != Group::Rigid) return;
+    acc[0] += p.fx[i];
+    acc[1] += p.fy[i];
+  });
+  rigid.fx = f[0];
+  rigid.fy = f[1];
+}
+
+void Engine::set_contact(const ContactParams& c) {
+  cp = c;
+  for (std::size_t k = 0; k < cl_.size(); ++k) {
+    const double ai = p.radius[cl_.i[k]], aj = p.radius[cl_.j[k]];
+    cl_.kh[k] = Hertz::k_H(cp.hertz, ai, aj);
+    cl_.pull[k] = cp.chi > 0.0 ? PaperAdhesion::pull(cl_.kh[k], PaperAdhesion::d0(cp.chi, ai, aj)) : 0.0;
   }
+}
+
+void Engine::refresh_groups() {
+  rigid.mass = 0.0;
+  has_rigid = false;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.group_of(i) == Group::Rigid) {
+      rigid.mass += p.mass[i];
+      has_rigid = true;
+    }
+  rebuild();
+  // Pairs inside a group were dropped; their forces cancel within the group.
+  rigid_sums();
+}
+
+std::vector<std::pair<std::int64_t, std::int64_t>> Engine::touching_pairs() const {
+  std::vector<std::pair<std::int64_t, std::int64_t>> out;
+  for (std::size_t k = 0; k < cl_.size(); ++k)
+    if (cl_.touching[k]) out.push_back(std::minmax(p.id[cl_.i[k]], p.id[cl_.j[k]]));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<std::uint32_t> Engine::contact_counts() const {
+  std::vector<std::uint32_t> c(p.size(), 0);
+  for (std::size_t k = 0; k < cl_.size(); ++k)
+    if (cl_.touching[k]) {
+      ++c[cl_.i[k]];
+      ++c[cl_.j[k]];
+    }
+  return c;
+}
+
+Engine::Fault Engine::check(double max_fraction) const {
+  Fault f;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.vx[i]) || !std::isfinite(p.vy[i]) ||
+        !std::isfinite(p.omega[i])) {
+      f = {true, p.id[i], fmt::format("non-finite position or velocity of powder {}", p.id[i])};
+      return f;
+    }
+  }
+  for (std::size_t k = 0; k < cl_.size(); ++k) {
+    const std::size_t a = cl_.i[k], b = cl_.j[k];
+    const double dx = p.x[b] + cl_.imx[k] * box.lx() - p.x[a], dy = p.y[b] + cl_.imy[k] * box.ly() - p.y[a];
+    const double sa = p.radius[a] + p.radius[b];
+    const double d = sa - std::sqrt(dx * dx + dy * dy);
+    if (d > max_fraction * sa) {
+      f = {true, p.id[a],
+           fmt::format("overlap of powders {} and {} is {:.3g} of a_i + a_j (limit {})", p.id[a], p.id[b], d / sa,
+                       max_fraction)};
+      return f;
+    }
+  }
+  for (const auto& w : walls)
+    if (!std::isfinite(w.y) || !std::isfinite(w.vy)) return {true, -1, "non-finite wall position"};
+  if (has_rigid && !std::isfinite(rigid.vy)) return {true, -1, "non-finite gray-layer velocity"};
+  return f;
+}
+
+void Engine::save(BinaryWriter& w) const {
+  for (const auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.omega, &p.fx, &p.fy, &p.torque, &p.radius, &p.inv_mass,
+                        &p.inv_inertia, &p.mass})
+    w.put_vec(*v);
+  w.put_vec(p.group);
+  w.put_vec(p.id);
+  w.put(box);
+  w.put(cp);
+  w.put(set);
+  w.put_vec(walls);
+  w.put(rigid);
+  w.put(has_rigid);
+  w.put(time);
+  w.put(step_count);
+  w.put(rebuilds);
+  w.put(touching);
+  w.put_vec(x0_);
+  w.put_vec(y0_);
+  w.put(max_radius_);
+  w.put_vec(cl_.i);
+  w.put_vec(cl_.j);
+  w.put_vec(cl_.imx);
+  w.put_vec(cl_.imy);
+  w.put_vec(cl_.kh);
+  w.put_vec(cl_.pull);
+  w.put_vec(cl_.ds);
+  w.put_vec(cl_.dmax);
+  w.put_vec(cl_.fx);
+  w.put_vec(cl_.fy);
+  w.put_vec(cl_.fs);
+  w.put_vec(cl_.touching);
+  w.put_vec(cl_.istart);
+  w.put_vec(cl_.jstart);
+  w.put_vec(cl_.jpairs);
+}
+
+void Engine::load(BinaryReader& r) {
+  for (auto* v : {&p.x, &p.y, &p.vx, &p.vy, &p.omega, &p.fx, &p.fy, &p.torque, &p.radius, &p.inv_mass,
+                  &p.inv_inertia, &p.mass})
+    r.get_vec(*v);
+  r.get_vec(p.group);
+  r.get_vec(p.id);
+  box = r.get<Box>();
+  cp = r.get<ContactParams>();
+  set = r.get<EngineSettings>();
+  r.get_vec(walls);
+  rigid = r.get<RigidLayer>();
+  has_rigid = r.get<bool>();
+  time = r.get<double>();
+  step_count = r.get<std::int64_t>();
+  rebuilds = r.get<std::int64_t>();
+  touching = r.get<std::size_t>();
+  r.get_vec(x0_);
+  r.get_vec(y0_);
+  max_radius_ = r.get<double>();
+  r.get_vec(cl_.i);
+  r.get_vec(cl_.j);
+  r.get_vec(cl_.imx);
+  r.get_vec(cl_.imy);
+  r.get_vec(cl_.kh);
+  r.get_vec(cl_.pull);
+  r.get_vec(cl_.ds);
+  r.get_vec(cl_.dmax);
+  r.get_vec(cl_.fx);
+  r.get_vec(cl_.fy);
+  r.get_vec(cl_.fs);
+  r.get_vec(cl_.touching);
+  r.get_vec(cl_.istart);
+  r.get_vec(cl_.jstart);
+  r.get_vec(cl_.jpairs);
 }
 
 void Engine::kick(double h) {

@@ -3,6 +3,8 @@
 // velocity Verlet. Forces at the half-step velocities (standard DEM practice).
 #include <cstdint>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "contact/contact_law.hpp"
@@ -62,9 +64,30 @@ class Engine {
   std::array<double, 2> momentum() const;
   // Wraps particle positions into the box (positions drift out between rebuilds).
   void wrap_positions();
+  // Changes the contact parameters mid-run (e.g. adhesion off); per-pair constants follow.
+  void set_contact(const ContactParams& c);
+  // After changing groups: rigid mass, pair lists and the rigid body's force sums.
+  void refresh_groups();
+  // Pairs of ids touching now (lo, hi), sorted.
+  std::vector<std::pair<std::int64_t, std::int64_t>> touching_pairs() const;
+  // Per powder: number of touching contacts (by slot).
+  std::vector<std::uint32_t> contact_counts() const;
+
+  // Blow-up check: first non-finite value or overlap above max_fraction of a_i + a_j.
+  struct Fault {
+    bool bad = false;
+    std::int64_t id = -1;
+    std::string what;
+  };
+  Fault check(double max_fraction) const;
+
+  // Exact state for checkpoints (particles, lists, history, walls, body, clocks).
+  void save(class BinaryWriter& w) const;
+  void load(class BinaryReader& r);
 
  private:
   void compute_forces();
+  void rigid_sums();
   void wall_forces();
   void kick(double h);  // v += h F/m (free), rigid body vy += h F/M
   void drift();         // x += dt v
@@ -74,7 +97,6 @@ class Engine {
   ContactList cl_;
   ReferenceKernel ref_;
   std::vector<double> x0_, y0_;  // positions at the last rebuild
-  double rigid_y0_ = 0.0;
   double max_radius_ = 0.0;
 };
 

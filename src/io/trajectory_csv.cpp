@@ -9,9 +9,9 @@
 
 namespace crumble {
 
-TrajectoryCsv::TrajectoryCsv(const std::string& path) : f_(std::fopen(path.c_str(), "w")) {
+TrajectoryCsv::TrajectoryCsv(const std::string& path, bool append) : f_(std::fopen(path.c_str(), append ? "a" : "w")) {
   if (!f_) throw std::runtime_error(fmt::format("cannot write '{}'", path));
-  fmt::print(f_, "step,time,id,x,y,vx,vy,omega\n");
+  if (!append) fmt::print(f_, "step,time,id,x,y,vx,vy,omega\n");
 }
 
 TrajectoryCsv::~TrajectoryCsv() {

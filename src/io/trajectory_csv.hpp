@@ -9,7 +9,8 @@ namespace crumble {
 
 class TrajectoryCsv {
  public:
-  explicit TrajectoryCsv(const std::string& path);
+  // append: continue an existing file (resume) without writing the header again.
+  explicit TrajectoryCsv(const std::string& path, bool append = false);
   ~TrajectoryCsv();
   TrajectoryCsv(const TrajectoryCsv&) = delete;
   TrajectoryCsv& operator=(const TrajectoryCsv&) = delete;

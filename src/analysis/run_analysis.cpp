@@ -1,0 +1,87 @@
+#include "analysis/run_analysis.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "io/crack_map_png.hpp"
+#include "io/json.hpp"
+
+namespace crumble {
+
+RunAnalysis analyze_fracture(const Particles& p, const Box& box,
+                             const std::vector<std::pair<std::int64_t, std::int64_t>>& initial,
+                             const std::vector<std::pair<std::int64_t, std::int64_t>>& final_contacts,
+                             const RunAnalysisOptions& o) {
+  RunAnalysis r;
+  std::vector<ContactPair> ini, fin;
+  ini.reserve(initial.size());
+  fin.reserve(final_contacts.size());
+  for (const auto& [a, b] : initial) ini.push_back({a, b});
+  for (const auto& [a, b] : final_contacts) fin.push_back({a, b});
+  r.initial_contacts = initial.size();
+  {
+    std::vector<std::pair<std::int64_t, std::int64_t>> lost;
+    std::set_difference(initial.begin(), initial.end(), final_contacts.begin(), final_contacts.end(),
+                        std::back_inserter(lost));
+    r.broken_contacts = lost.size();
+  }
+  r.cracks = find_cracks(std::span<const std::int64_t>(p.id), ini, fin, CrackOptions{o.lost_contacts, o.min_cluster});
+
+  // Domain: the box width (periodic) and the packing's height.
+  double ylo = 1e300, yhi = -1e300;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ylo = std::min(ylo, p.y[i] - p.radius[i]);
+    yhi = std::max(yhi, p.y[i] + p.radius[i]);
+  }
+  const Domain dom{box.xlo, box.xhi, ylo, yhi};
+  std::vector<double> x, y, rad;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (r.cracks.kept[i]) {
+      x.push_back(box.wrap_x(p.x[i]));
+      y.push_back(p.y[i]);
+      rad.push_back(p.radius[i]);
+    }
+  if (x.size() >= 2) {
+    BoxCountOptions bo;
+    bo.periodic_x = true;
+    bo.min_size = 2.0 * std::accumulate(p.radius.begin(), p.radius.end(), 0.0) / static_cast<double>(p.size());
+    r.boxes = box_count(x, y, rad, dom, bo);
+    r.has_fractal = true;
+  }
+  if (!o.map_path.empty()) {
+    std::vector<double> ax(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) ax[i] = box.wrap_x(p.x[i]);
+    CrackMapOptions mo;
+    mo.width_px = o.map_width;
+    mo.title = o.title;
+    mo.periodic_x = true;
+    write_crack_map_png(o.map_path, ax, p.y, p.radius, r.cracks.kept, dom, mo);
+  }
+  return r;
+}
+
+std::vector<std::pair<std::string, std::string>> RunAnalysis::json_items() const {
+  std::vector<std::pair<std::string, std::string>> j;
+  j.emplace_back("fractal_dimension", has_fractal ? json_num(boxes.fractal_dimension) : "null");
+  j.emplace_back("fractal_fit_r2", has_fractal ? json_num(boxes.r2) : "null");
+  j.emplace_back("crack_powders", json_num(static_cast<std::int64_t>(cracks.n_kept)));
+  j.emplace_back("crack_clusters", json_num(static_cast<std::int64_t>(cracks.cluster_sizes.size())));
+  j.emplace_back("crack_powders_before_cut", json_num(static_cast<std::int64_t>(cracks.n_crack)));
+  j.emplace_back("dropped_clusters", json_num(static_cast<std::int64_t>(cracks.n_dropped_clusters)));
+  j.emplace_back("initial_contacts", json_num(static_cast<std::int64_t>(initial_contacts)));
+  j.emplace_back("broken_contacts", json_num(static_cast<std::int64_t>(broken_contacts)));
+  if (has_fractal) {
+    std::vector<double> counts(boxes.counts.begin(), boxes.counts.end());
+    JsonObject fit;
+    fit.integer("first", static_cast<std::int64_t>(boxes.fit_first))
+        .integer("last", static_cast<std::int64_t>(boxes.fit_last))
+        .num("min_size", boxes.sizes[boxes.fit_first])
+        .num("max_size", boxes.sizes[boxes.fit_last]);
+    j.emplace_back("box_sizes", json_array(boxes.sizes));
+    j.emplace_back("box_counts", json_array(counts));
+    j.emplace_back("fractal_fit_window", fit.text());
+  }
+  return j;
+}
+
+}  // namespace crumble

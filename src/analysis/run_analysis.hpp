@@ -1,0 +1,39 @@
+#pragma once
+// Analysis of one run's fracture (section 4): crack powders and clusters from the
+// contacts lost since the fracture stage began, D_f by box counting over the kept
+// crack powders (as discs, periodic in x), and the crack map PNG (Fig. 3).
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "analysis/box_count.hpp"
+#include "analysis/cracks.hpp"
+#include "core/box.hpp"
+#include "core/particles.hpp"
+
+namespace crumble {
+
+struct RunAnalysisOptions {
+  int lost_contacts = 1;   // analysis.lost_contacts
+  int min_cluster = 7;     // analysis.min_cluster
+  int map_width = 1600;    // analysis.map_width
+  std::string map_path;    // empty: no PNG
+  std::string title;
+};
+
+struct RunAnalysis {
+  CrackResult cracks;
+  BoxCountResult boxes;
+  bool has_fractal = false;  // false when fewer than 2 crack powders remain
+  std::size_t initial_contacts = 0, broken_contacts = 0;
+  // Keys for summary.json (fractal_dimension, fractal_fit_r2, crack_powders, ...).
+  std::vector<std::pair<std::string, std::string>> json_items() const;
+};
+
+RunAnalysis analyze_fracture(const Particles& p, const Box& box,
+                             const std::vector<std::pair<std::int64_t, std::int64_t>>& initial,
+                             const std::vector<std::pair<std::int64_t, std::int64_t>>& final_contacts,
+                             const RunAnalysisOptions& o);
+
+}  // namespace crumble

@@ -1,0 +1,556 @@
+#include "protocol/experiment.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "analysis/run_analysis.hpp"
+#include "io/binary_stream.hpp"
+#include "io/checkpoint.hpp"
+#include "io/config.hpp"
+#include "io/json.hpp"
+#include "io/progress.hpp"
+#include "io/snapshot.hpp"
+#include "io/trajectory_csv.hpp"
+#include "protocol/sample.hpp"
+#include "protocol/setup.hpp"
+
+namespace crumble {
+
+namespace fs = std::filesystem;
+
+namespace {
+constexpr std::uint64_t checkpoint_magic = 0x31504b43424d5243ULL;  // "CRMBCKP1"
+
+double mean_diameter(const Particles& p) {
+  return 2.0 * std::accumulate(p.radius.begin(), p.radius.end(), 0.0) / static_cast<double>(p.size());
+}
+
+// Keeps the header and rows whose first field (a step) is <= step: output written after
+// the checkpoint we resume from is dropped, so resumed files equal uninterrupted ones.
+void truncate_rows_after(const std::string& path, std::int64_t step) {
+  std::ifstream in(path);
+  if (!in) return;
+  std::string line, out;
+  bool first = true;
+  while (std::getline(in, line)) {
+    if (first || std::stoll(line.substr(0, line.find(','))) <= step) out += line + "\n";
+    first = false;
+  }
+  in.close();
+  std::ofstream(path, std::ios::trunc) << out;
+}
+
+void put_state(BinaryWriter& w, const ExperimentState& s) {
+  w.put(s.stage);
+  w.put(s.begun);
+  w.put(s.stage_step);
+  w.put(s.stage_total);
+  w.put(s.stage_wall);
+  w.put(s.layers);
+  w.put(s.height);
+  w.put(s.x0);
+  w.put(s.peak);
+  w.put(s.win_sum);
+  w.put(s.win_n);
+  w.put(s.below_since);
+  w.put_vec(s.initial);
+  w.put(s.free_area);
+  w.put(s.coordination);
+  w.put(s.wall_before);
+  w.put<std::uint64_t>(s.done.size());
+  for (const auto& r : s.done) {
+    w.put_str(r.type);
+    w.put(r.steps);
+    w.put(r.sim_time);
+    w.put(r.wall_seconds);
+    w.put_str(r.end_reason);
+  }
+}
+
+void get_state(BinaryReader& r, ExperimentState& s) {
+  s.stage = r.get<std::int32_t>();
+  s.begun = r.get<bool>();
+  s.stage_step = r.get<std::int64_t>();
+  s.stage_total = r.get<std::int64_t>();
+  s.stage_wall = r.get<double>();
+  s.layers = r.get<bool>();
+  s.height = r.get<double>();
+  s.x0 = r.get<double>();
+  s.peak = r.get<double>();
+  s.win_sum = r.get<double>();
+  s.win_n = r.get<std::int64_t>();
+  s.below_since = r.get<double>();
+  r.get_vec(s.initial);
+  s.free_area = r.get<double>();
+  s.coordination = r.get<double>();
+  s.wall_before = r.get<double>();
+  const auto n = r.get<std::uint64_t>();
+  s.done.resize(n);
+  for (auto& d : s.done) {
+    d.type = r.get_str();
+    d.steps = r.get<std::int64_t>();
+    d.sim_time = r.get<double>();
+    d.wall_seconds = r.get<double>();
+    d.end_reason = r.get_str();
+  }
+}
+}  // namespace
+
+Experiment::Experiment(const ParamSet& ps, std::string out_dir, Log& log, bool) : ps_(ps), out_(std::move(out_dir)), log_(log) {}
+
+Experiment::Experiment(const ParamSet& ps, std::string out_dir, Log& log) : Experiment(ps, std::move(out_dir), log, true) {
+  if (ps.integer("sample.nx") > 0) {
+    SampleSpec s;
+    s.nx = static_cast<int>(ps.integer("sample.nx"));
+    s.ny = static_cast<int>(ps.integer("sample.ny"));
+    s.a0 = ps.real("sample.a0");
+    s.delta = ps.real("sample.delta");
+    s.truncation = ps.real("sample.truncation");
+    s.seed = static_cast<std::uint64_t>(ps.integer("sample.seed"));
+    s.spacing = ps.real("sample.spacing");
+    s.jitter = ps.real("sample.jitter");
+    s.rho = ps.real("material.rho");
+    Sample smp = make_sample(s);
+    e_.p = std::move(smp.p);
+    e_.box = smp.box;
+    e_.cp = contact_params(ps);
+    // Closed in y by two fixed walls at the grid edges until a stage replaces them.
+    FlatWall lo, hi;
+    lo.y = e_.box.ylo;
+    lo.top = false;
+    hi.y = e_.box.yhi;
+    hi.top = true;
+    e_.walls = {lo, hi};
+    dt_reason = choose_time_step(e_, ps);
+    log_.info("sample: {} x {} powders, a0 = {:g} m, Delta = {:g}% (truncated at {:g} sigma), pitch {:.4g} m, seed {}",
+              s.nx, s.ny, s.a0, s.delta, s.truncation, smp.pitch, s.seed);
+  } else {
+    dt_reason = setup_file_case(e_, ps);
+  }
+  e_.init();
+}
+
+Experiment Experiment::resume(const ParamSet& ps, std::string out_dir, Log& log) {
+  Experiment x = load(ps, out_dir, "checkpoint.bin", log);
+  for (const char* f : {"timeseries.csv", "trajectory.csv"})
+    truncate_rows_after((fs::path(out_dir) / f).string(), x.e_.step_count);
+  log.info("resumed at step {} (stage {} of {}, {} steps into it)", x.e_.step_count, x.st_.stage + 1, ps.stages.size(),
+           x.st_.stage_step);
+  return x;
+}
+
+Experiment Experiment::load(const ParamSet& ps, std::string out_dir, const std::string& name, Log& log) {
+  Experiment x(ps, out_dir, log, true);
+  const auto data = read_file((fs::path(out_dir) / name).string());
+  BinaryReader r(data);
+  if (r.get<std::uint64_t>() != checkpoint_magic) throw std::runtime_error(name + ": not a crumble checkpoint");
+  x.e_.load(r);
+  get_state(r, x.st_);
+  const auto npvd = r.get<std::uint64_t>();
+  for (std::uint64_t k = 0; k < npvd; ++k) {
+    const double t = r.get<double>();
+    x.pvd_.emplace_back(t, r.get_str());
+  }
+  if (!r.at_end()) throw std::runtime_error(name + ": trailing data");
+  x.dt_reason = fmt::format("dt = {:.6g} s (from checkpoint)", x.e_.set.dt);
+  return x;
+}
+
+void Experiment::write_checkpoint(const std::string& name) {
+  BinaryWriter w;
+  w.put(checkpoint_magic);
+  e_.save(w);
+  put_state(w, st_);
+  w.put<std::uint64_t>(pvd_.size());
+  for (const auto& [t, f] : pvd_) {
+    w.put(t);
+    w.put_str(f);
+  }
+  write_file_atomic((fs::path(out_) / name).string(), w.buf);
+}
+
+ContactParams Experiment::stage_contact(const StageConfig& sc) const {
+  ContactParams c = contact_params(ps_);
+  if (sc.values.count("adhesion") && !sc.flag("adhesion")) c.chi = 0.0;
+  return c;
+}
+
+double Experiment::sample_height() const {
+  const auto& p = e_.p;
+  double lo = 1e300, hi = -1e300;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    lo = std::min(lo, p.y[i] - p.radius[i]);
+    hi = std::max(hi, p.y[i] + p.radius[i]);
+  }
+  return hi - lo;
+}
+
+double Experiment::strain() const { return st_.height > 0 ? (e_.rigid.x_disp - st_.x0) / st_.height : 0.0; }
+
+void Experiment::pick_layers() {
+  // Black: centres within `layer` mean diameters of the lowest centre; gray: of the highest.
+  auto& p = e_.p;
+  const double t = ps_.real("boundary.layer") * mean_diameter(p);
+  const auto [mn, mx] = std::minmax_element(p.y.begin(), p.y.end());
+  const double ylo = *mn, yhi = *mx;
+  std::size_t nb = 0, ng = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.y[i] < ylo + t) {
+      p.group[i] = static_cast<std::uint8_t>(Group::Fixed);
+      ++nb;
+    } else if (p.y[i] > yhi - t) {
+      p.group[i] = static_cast<std::uint8_t>(Group::Rigid);
+      ++ng;
+    } else {
+      continue;
+    }
+    p.vx[i] = p.vy[i] = p.omega[i] = 0.0;
+  }
+  if (ng == 0 || nb == 0 || nb + ng >= p.size())
+    throw std::runtime_error(fmt::format("layer pick left {} black, {} gray, {} free powders: boundary.layer too large "
+                                         "for the sample", nb, ng, p.size() - nb - ng));
+  e_.walls.clear();
+  e_.rigid = RigidLayer{};
+  e_.refresh_groups();
+  st_.layers = true;
+  log_.info("layers: {} black (fixed), {} gray (rigid, mass {:.4g} kg), {} free; thickness {:.4g} m", nb, ng,
+            e_.rigid.mass, p.size() - nb - ng, t);
+}
+
+void Experiment::begin_stage(const StageConfig& sc) {
+  st_.stage_step = 0;
+  st_.stage_total = 0;
+  st_.stage_wall = 0.0;
+  e_.set_contact(stage_contact(sc));
+  const double dt = e_.set.dt;
+  if (sc.type == "free") {
+    st_.stage_total = static_cast<std::int64_t>(std::llround(sc.real("duration") / dt));
+    log_.info("stage free: {:.6g} s = {} steps of {:.6g} s", sc.real("duration"), st_.stage_total, dt);
+  } else if (sc.type == "compress") {
+    // Flat top wall under P_e; bottom wall fixed (Fig. 2 (1)).
+    const auto& p = e_.p;
+    const double a0 = 0.5 * mean_diameter(p);
+    const double row_mass = static_cast<double>(ps_.integer("sample.nx")) * (4.0 / 3.0) * M_PI *
+                            ps_.real("material.rho") * a0 * a0 * a0;
+    FlatWall lo, hi;
+    lo.y = e_.box.ylo;
+    lo.top = false;
+    hi.y = e_.box.yhi;
+    hi.top = true;
+    hi.movable = true;
+    hi.mass = sc.real("wall_mass") * row_mass;
+    hi.pressure = sc.real("pressure");
+    hi.vmax = sc.real("wall_vmax");
+    e_.walls = {lo, hi};
+    st_.stage_total = static_cast<std::int64_t>(std::llround(sc.real("max_time") / dt));
+    log_.info("stage compress: P_e = {:g} N/m on a wall of {:.4g} kg (speed limit {:g} m/s); at rest when KE/powder < "
+              "{:g} J and wall speed < {:g} m/s; at most {:g} s",
+              hi.pressure, hi.mass, hi.vmax, sc.real("rest_ke"), sc.real("rest_wall_speed"), sc.real("max_time"));
+  } else if (sc.type == "relax" || sc.type == "fracture") {
+    if (!st_.layers) pick_layers();
+    st_.height = sample_height();
+    st_.x0 = e_.rigid.x_disp;
+    e_.rigid.pressure = sc.real("pressure");
+    e_.rigid.free_y = true;
+    const double V = sc.real("velocity");
+    if (sc.type == "relax") {
+      const double A = sc.real("gamma0") * st_.height;
+      st_.stage_total = static_cast<std::int64_t>(std::llround(sc.real("cycles") * 4.0 * A / (V * dt)));
+      log_.info("stage relax: triangle wave at V_e = {:g} m/s to strain +-{:g} (+-{:.4g} m of H = {:.4g} m), {:g} cycles "
+                "= {} steps, P_0 = {:g} N/m",
+                V, sc.real("gamma0"), A, st_.height, sc.real("cycles"), st_.stage_total, sc.real("pressure"));
+    } else {
+      st_.initial = e_.touching_pairs();
+      st_.peak = st_.win_sum = 0.0;
+      st_.win_n = 0;
+      st_.below_since = -1.0;
+      st_.stage_total =
+          static_cast<std::int64_t>(std::llround(sc.real("max_strain") * st_.height / (V * dt)));
+      log_.info("stage fracture: V_e = {:g} m/s, P_1 = {:g} N/m, H = {:.4g} m, {} initial contacts; fractured when the "
+                "shear force stays below {:g} of its peak over strain {:g}, or at strain {:g}",
+                V, sc.real("pressure"), st_.height, st_.initial.size(), sc.real("drop_fraction"),
+                sc.real("hold_strain"), sc.real("max_strain"));
+    }
+  }
+}
+
+void Experiment::before_step(const StageConfig& sc) {
+  if (sc.type == "relax") {
+    // Triangle wave in displacement: +V to +A, -V to -A, +V back to 0, per cycle.
+    const double V = sc.real("velocity");
+    const double A = sc.real("gamma0") * st_.height;
+    const double s = std::fmod(static_cast<double>(st_.stage_step) * V * e_.set.dt, 4.0 * A);
+    e_.rigid.vx = (s < A || s >= 3.0 * A) ? V : -V;
+  } else if (sc.type == "fracture") {
+    e_.rigid.vx = sc.real("velocity");
+  }
+}
+
+void Experiment::after_step(const StageConfig& sc) {
+  if (sc.type != "fracture") return;
+  // The sample resists the gray layer's motion: shear force = -f_x on gray.
+  st_.win_sum += -e_.rigid.fx;
+  if (++st_.win_n < sc.integer("window")) return;
+  const double mean = st_.win_sum / static_cast<double>(st_.win_n);
+  st_.win_sum = 0.0;
+  st_.win_n = 0;
+  st_.peak = std::max(st_.peak, mean);
+  if (st_.peak > 0 && mean < sc.real("drop_fraction") * st_.peak) {
+    if (st_.below_since < 0) st_.below_since = strain();
+  } else {
+    st_.below_since = -1.0;
+  }
+}
+
+bool Experiment::stage_done(const StageConfig& sc, std::string& reason) {
+  const auto k = st_.stage_step;
+  if (sc.type == "free" || sc.type == "relax") {
+    if (k >= st_.stage_total) {
+      reason = sc.type == "free" ? "duration reached" : fmt::format("{:g} cycles done", sc.real("cycles"));
+      return true;
+    }
+    return false;
+  }
+  if (sc.type == "compress") {
+    if (k > 0 && k % sc.integer("check_every") == 0) {
+      const double ke = e_.energies().kinetic / static_cast<double>(e_.p.size());
+      const double vw = std::fabs(e_.walls.back().vy);
+      if (ke < sc.real("rest_ke") && vw < sc.real("rest_wall_speed")) {
+        reason = fmt::format("at rest: KE/powder {:.3g} J < {:g}, wall speed {:.3g} m/s < {:g}", ke, sc.real("rest_ke"),
+                             vw, sc.real("rest_wall_speed"));
+        return true;
+      }
+    }
+    if (k >= st_.stage_total) {
+      reason = fmt::format("time limit {:g} s reached before rest", sc.real("max_time"));
+      return true;
+    }
+    return false;
+  }
+  // fracture
+  if (st_.below_since >= 0 && strain() - st_.below_since >= sc.real("hold_strain")) {
+    reason = fmt::format("fractured: shear force below {:g} of its peak {:.4g} N since strain {:.4g}",
+                         sc.real("drop_fraction"), st_.peak, st_.below_since);
+    return true;
+  }
+  if (k >= st_.stage_total) {
+    reason = fmt::format("strain limit {:g} reached (peak shear force {:.4g} N)", sc.real("max_strain"), st_.peak);
+    return true;
+  }
+  return false;
+}
+
+std::int64_t Experiment::broken_now(std::vector<std::uint32_t>* per_slot) const {
+  if (st_.initial.empty()) return 0;
+  const auto now = e_.touching_pairs();
+  std::vector<IdPair> lost;
+  std::set_difference(st_.initial.begin(), st_.initial.end(), now.begin(), now.end(), std::back_inserter(lost));
+  if (per_slot) {
+    std::vector<std::int64_t> slot_of_id(e_.p.size());
+    for (std::size_t i = 0; i < e_.p.size(); ++i) slot_of_id[e_.p.id[i]] = static_cast<std::int64_t>(i);
+    per_slot->assign(e_.p.size(), 0);
+    for (const auto& [a, b] : lost) {
+      ++(*per_slot)[slot_of_id[a]];
+      ++(*per_slot)[slot_of_id[b]];
+    }
+  }
+  return static_cast<std::int64_t>(lost.size());
+}
+
+void Experiment::timeseries_row(const StageConfig& sc) {
+  const std::string path = (fs::path(out_) / "timeseries.csv").string();
+  const bool fresh = !fs::exists(path);
+  std::ofstream f(path, std::ios::app);
+  if (fresh)
+    f << "step,time,stage,strain,gray_dx,gray_dy,wall_y,shear_force,normal_force,kinetic_energy,contacts,"
+         "broken_contacts,coordination\n";
+  const bool wall = !e_.walls.empty() && e_.walls.back().movable;
+  const double normal = wall ? e_.walls.back().contact_force : e_.rigid.fy;
+  const auto ke = e_.energies().kinetic;
+  f << fmt::format("{},{:.10g},{},{:.8g},{:.8g},{:.8g},{:.10g},{:.8g},{:.8g},{:.8g},{},{},{:.6g}\n", e_.step_count,
+                   e_.time, sc.type, strain(), e_.rigid.x_disp - st_.x0, e_.rigid.y_disp,
+                   wall ? e_.walls.back().y : NAN, -e_.rigid.fx, normal, ke, e_.touching,
+                   sc.type == "fracture" ? broken_now(nullptr) : 0,
+                   2.0 * static_cast<double>(e_.touching) / static_cast<double>(e_.p.size()));
+}
+
+void Experiment::write_snapshot(const std::string& tag) {
+  const fs::path dir = fs::path(out_) / "snapshots";
+  fs::create_directories(dir);
+  SnapshotFields f;
+  f.contacts = e_.contact_counts();
+  broken_now(&f.broken);
+  const std::string base = fmt::format("{}_{:09d}", tag, e_.step_count);
+  write_vtu((dir / (base + ".vtu")).string(), e_.p, f, e_.time, e_.step_count);
+  write_lammps_dump((dir / (base + ".dump")).string(), e_.p, e_.box, f, e_.step_count);
+  pvd_.emplace_back(e_.time, "snapshots/" + base + ".vtu");
+  std::ofstream pvd(fs::path(out_) / "snapshots.pvd");
+  pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
+  for (const auto& [t, file] : pvd_) pvd << fmt::format("    <DataSet timestep=\"{:.10g}\" file=\"{}\"/>\n", t, file);
+  pvd << "  </Collection>\n</VTKFile>\n";
+}
+
+void Experiment::end_stage(const StageConfig& sc, const std::string& reason) {
+  StageRecord r{sc.type, st_.stage_step, st_.stage_step * e_.set.dt, st_.stage_wall, reason};
+  log_.info("stage {} ended: {} after {} steps ({:.6g} s simulated, {:.1f} s wall)", r.type, reason, r.steps,
+            r.sim_time, r.wall_seconds);
+  st_.done.push_back(r);
+  if (sc.type == "relax") {
+    // S_f (eq. 4) over the whole sample: V = width x height of the packing.
+    double area = 0.0;
+    for (const double a : e_.p.radius) area += M_PI * a * a;
+    const double V = e_.box.lx() * sample_height();
+    st_.free_area = (V - area) / V;
+    st_.coordination = 2.0 * static_cast<double>(e_.touching) / static_cast<double>(e_.p.size());
+    log_.info("after relaxation: S_f = {:.5f}, mean coordination {:.3f}", st_.free_area, st_.coordination);
+  }
+  if (sc.type == "fracture") analyze_and_record();
+  write_snapshot("end_" + sc.type);
+}
+
+void Experiment::analyze_and_record() {
+  RunAnalysisOptions o;
+  o.lost_contacts = static_cast<int>(ps_.integer("analysis.lost_contacts"));
+  o.min_cluster = static_cast<int>(ps_.integer("analysis.min_cluster"));
+  o.map_width = static_cast<int>(ps_.integer("analysis.map_width"));
+  o.map_path = (fs::path(out_) / "crack_map.png").string();
+  o.title = fmt::format("chi = {:g}%, Delta = {:g}%, {} powders", ps_.real("contact.chi"), ps_.real("sample.delta"),
+                        e_.p.size());
+  const RunAnalysis a = analyze_fracture(e_.p, e_.box, st_.initial, e_.touching_pairs(), o);
+  analysis_items_ = a.json_items();
+  log_.info("cracks: {} of {} initial contacts broken; {} crack powders in {} clusters (>= {}), D_f = {}{}",
+            a.broken_contacts, a.initial_contacts, a.cracks.n_kept, a.cracks.cluster_sizes.size(), o.min_cluster,
+            a.has_fractal ? fmt::format("{:.3f}", a.boxes.fractal_dimension) : "n/a",
+            a.has_fractal ? fmt::format(" (R^2 {:.4f})", a.boxes.r2) : "");
+}
+
+void Experiment::reanalyze() {
+  analyze_and_record();
+  write_summary(st_.wall_before);
+}
+
+void Experiment::write_summary(double wall_total) {
+  JsonObject params;
+  for (const auto& s : parameter_table()) {
+    const auto it = ps_.values.find(s.key);
+    if (it != ps_.values.end()) {
+      std::string lit = to_toml_literal(it->second);
+      params.raw(s.key, std::holds_alternative<std::string>(it->second) ? json_str(std::get<std::string>(it->second)) : lit);
+    }
+  }
+  std::string stages = "[";
+  for (std::size_t k = 0; k < st_.done.size(); ++k) {
+    const auto& r = st_.done[k];
+    stages += (k ? ", " : "") + JsonObject()
+                                    .str("type", r.type)
+                                    .integer("steps", r.steps)
+                                    .num("sim_time", r.sim_time)
+                                    .num("wall_seconds", r.wall_seconds)
+                                    .str("end", r.end_reason)
+                                    .text();
+  }
+  stages += "]";
+  JsonObject j;
+  j.str("crumble_version", CRUMBLE_VERSION)
+      .integer("particles", static_cast<std::int64_t>(e_.p.size()))
+      .num("dt", e_.set.dt)
+      .integer("steps", e_.step_count)
+      .num("sim_time", e_.time)
+      .num("wall_seconds", wall_total)
+      .integer("threads", omp_get_max_threads())
+      .raw("stages", stages)
+      .num("free_area_fraction", st_.free_area >= 0 ? st_.free_area : NAN)
+      .num("mean_coordination", st_.coordination >= 0 ? st_.coordination : NAN)
+      .raw("parameters", params.text());
+  for (const auto& [k, v] : analysis_items_) j.raw(k, v);
+  std::ofstream(fs::path(out_) / "summary.json") << j.text(2) << "\n";
+}
+
+int Experiment::run() {
+  const auto t_start = std::chrono::steady_clock::now();
+  auto wall_now = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count(); };
+  const std::int64_t ts_every = ps_.integer("output.timeseries_every");
+  const std::int64_t snap_every = ps_.integer("output.snapshot_every");
+  const std::int64_t ck_every = ps_.integer("output.checkpoint_every");
+  const std::int64_t check_every = ps_.integer("output.check_every");
+  const std::int64_t traj_every = ps_.integer("output.trajectory_every");
+  const double max_ov = ps_.real("output.max_overlap");
+  std::unique_ptr<TrajectoryCsv> traj;
+  if (traj_every > 0) {
+    const std::string path = (fs::path(out_) / "trajectory.csv").string();
+    const bool fresh = !fs::exists(path);
+    traj = std::make_unique<TrajectoryCsv>(path, !fresh);
+    if (fresh) traj->write(e_.step_count, e_.time, e_.p);
+  }
+  log_.info("{}", dt_reason);
+  log_.info("{} powders, {} thread(s), skin {:.3g} m", e_.p.size(), omp_get_max_threads(), e_.set.skin);
+
+  for (; st_.stage < static_cast<std::int32_t>(ps_.stages.size()); ++st_.stage) {
+    const StageConfig& sc = ps_.stages[st_.stage];
+    if (!st_.begun) {
+      begin_stage(sc);
+      st_.begun = true;
+      if (sc.type != "free") timeseries_row(sc);
+    }
+    Progress prog(fmt::format("{}/{} {}", st_.stage + 1, ps_.stages.size(), sc.type), st_.stage_total,
+                  ps_.integer("output.progress_every"));
+    auto t_stage = std::chrono::steady_clock::now();
+    std::string reason;
+    while (!stage_done(sc, reason)) {
+      before_step(sc);
+      e_.step();
+      ++st_.stage_step;
+      after_step(sc);
+      const auto n = e_.step_count;
+      if (n % check_every == 0) {
+        const auto fault = e_.check(max_ov);
+        if (fault.bad) {
+          log_.info("BLOW-UP at step {} (t = {:.6g} s, stage {}): {}. Likely cause: time step too large for the "
+                    "impact speeds (lower time.dt or time.safety, or stage.compress.wall_vmax), or a pressure too "
+                    "high for the powders. The last good checkpoint is kept: {}/checkpoint.bin",
+                    n, e_.time, sc.type, fault.what, out_);
+          return 1;
+        }
+      }
+      if (n % ts_every == 0) timeseries_row(sc);
+      if (traj && n % traj_every == 0) traj->write(n, e_.time, e_.p);
+      if (snap_every > 0 && n % snap_every == 0) write_snapshot(sc.type);
+      if (ck_every > 0 && n % ck_every == 0) {
+        const auto now = std::chrono::steady_clock::now();
+        st_.stage_wall += std::chrono::duration<double>(now - t_stage).count();
+        t_stage = now;
+        const double keep = st_.wall_before;
+        st_.wall_before = keep + wall_now();
+        write_checkpoint("checkpoint.bin");
+        st_.wall_before = keep;
+      }
+      prog.update(st_.stage_step, sc.type == "compress" ? fmt::format("wall v {:.3g} m/s", e_.walls.back().vy)
+                                  : sc.type == "free"   ? std::string()
+                                                        : fmt::format("strain {:.4f}", strain()));
+    }
+    st_.stage_wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_stage).count();
+    prog.finish(reason);
+    end_stage(sc, reason);
+    st_.begun = false;
+    // Stage-end checkpoint: the next stage starts from here.
+    const double keep = st_.wall_before;
+    st_.wall_before = keep + wall_now();
+    ++st_.stage;
+    write_checkpoint("checkpoint.bin");
+    write_checkpoint(fmt::format("checkpoint_end_{}.bin", sc.type));
+    --st_.stage;
+    st_.wall_before = keep;
+  }
+  write_summary(st_.wall_before + wall_now());
+  return 0;
+}
+
+}  // namespace crumble

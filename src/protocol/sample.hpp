@@ -1,0 +1,30 @@
+#pragma once
+// The paper's initial sample (section 3): nx x ny powders on a square grid, no two
+// touching, radii Gaussian with mean a0 and sigma = Delta a0 / 100, truncated.
+#include <cstdint>
+
+#include "core/box.hpp"
+#include "core/particles.hpp"
+
+namespace crumble {
+
+struct SampleSpec {
+  int nx = 200, ny = 200;
+  double a0 = 1e-4;         // [m]
+  double delta = 0.0;       // [%]
+  double truncation = 3.0;  // [sigma]
+  std::uint64_t seed = 1;
+  double spacing = 1.1;     // pitch / largest possible diameter
+  double jitter = 0.02;     // offset / pitch
+  double rho = 2.48e3;
+};
+
+struct Sample {
+  Particles p;
+  Box box;       // x periodic over the grid width; y from 0 to the top of the grid
+  double pitch;  // grid spacing [m]
+};
+
+Sample make_sample(const SampleSpec& s);
+
+}  // namespace crumble

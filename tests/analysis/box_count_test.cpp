@@ -1,0 +1,180 @@
+#include "analysis/box_count.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace crumble {
+namespace {
+
+const Domain unit{0, 1, 0, 1};
+
+// Centres of the cells kept by a Sierpinski carpet of the given level in [0, 1]^2.
+void carpet(int level, std::vector<double>& x, std::vector<double>& y) {
+  int n = 1;
+  for (int l = 0; l < level; ++l) n *= 3;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      bool hole = false;
+      for (int a = i, b = j; a > 0 || b > 0; a /= 3, b /= 3)
+        if (a % 3 == 1 && b % 3 == 1) hole = true;
+      if (hole) continue;
+      x.push_back((i + 0.5) / n);
+      y.push_back((j + 0.5) / n);
+    }
+}
+
+TEST(AnalysisBoxCount, DenseStraightLineHasDimensionOne) {
+  std::vector<double> x, y;
+  for (int i = 0; i < 20000; ++i) {
+    x.push_back(i / 19999.0);
+    y.push_back(0.2 + 0.6 * x.back());
+  }
+  BoxCountOptions o;
+  o.min_size = 1.0 / 200;
+  const auto r = box_count(x, y, {}, unit, o);
+  EXPECT_NEAR(r.fractal_dimension, 1.0, 0.05);
+  EXPECT_GT(r.r2, 0.99);
+}
+
+TEST(AnalysisBoxCount, FilledSquareHasDimensionTwo) {
+  std::vector<double> x, y;
+  for (int i = 0; i < 400; ++i)
+    for (int j = 0; j < 400; ++j) x.push_back((i + 0.5) / 400), y.push_back((j + 0.5) / 400);
+  BoxCountOptions o;
+  o.min_size = 1.0 / 100;
+  const auto r = box_count(x, y, {}, unit, o);
+  EXPECT_NEAR(r.fractal_dimension, 2.0, 0.05);
+  EXPECT_GT(r.r2, 0.999);
+  // Every box holds a point: N = n^2 exactly.
+  for (std::size_t i = 0; i < r.sizes.size(); ++i)
+    EXPECT_EQ(r.counts[i], static_cast<std::size_t>(r.columns[i]) * r.columns[i]);
+}
+
+TEST(AnalysisBoxCount, SierpinskiCarpetHasDimensionLog8OverLog3) {
+  std::vector<double> x, y;
+  carpet(5, x, y);
+  ASSERT_EQ(x.size(), 32768u);  // 8^5
+  const auto r = box_count(x, y, {}, unit);  // default min size: the cell spacing 1/243
+  EXPECT_NEAR(r.min_size, 1.0 / 243, 1e-12);
+  EXPECT_NEAR(r.fractal_dimension, std::log(8.0) / std::log(3.0), 0.05);
+  EXPECT_GT(r.r2, 0.99);
+}
+
+TEST(AnalysisBoxCount, BoxesTileTheDomainAndFitWindowStopsAtHalfTheDomain) {
+  std::vector<double> x, y;
+  carpet(4, x, y);
+  const Domain d{0, 2, 0, 1.5};
+  for (auto& v : x) v *= 2;
+  for (auto& v : y) v *= 1.5;
+  const auto r = box_count(x, y, {}, d);
+  ASSERT_GE(r.sizes.size(), 4u);
+  for (std::size_t i = 0; i < r.sizes.size(); ++i) {
+    EXPECT_EQ(r.rows[i], std::max(1, static_cast<int>(std::nearbyint(0.75 * r.columns[i]))));
+    EXPECT_NEAR(r.sizes[i] * r.sizes[i] * r.columns[i] * r.rows[i], 3.0, 1e-12);  // n m s^2 = area
+    if (i > 0) {
+      EXPECT_GT(r.sizes[i], r.sizes[i - 1]);
+    }
+  }
+  EXPECT_EQ(r.columns.back(), 1);  // the largest box is the sample width
+  EXPECT_EQ(r.fit_first, 0u);
+  EXPECT_LE(r.sizes[r.fit_last], 0.5 * 1.5 + 1e-12);
+  ASSERT_LT(r.fit_last + 1, r.sizes.size());
+  EXPECT_GT(r.sizes[r.fit_last + 1], 0.5 * 1.5);
+}
+
+// A straight crack of discs crossing x = 1 in a periodic unit box counts the same
+// boxes as the same crack shifted by half the width to the middle (power-of-two
+// column counts keep the shift a whole number of boxes for every size).
+TEST(AnalysisBoxCount, PeriodicWrapDoesNotSplitACrack) {
+  std::vector<double> xa, xb, y, r;
+  for (int i = 0; i < 120; ++i) {
+    const double t = i / 119.0;
+    const double x = 0.7 + 0.6 * t;  // 0.7 .. 1.3
+    xa.push_back(x >= 1 ? x - 1 : x);
+    xb.push_back(x - 0.5);  // 0.2 .. 0.8
+    y.push_back(0.3 + 0.25 * t);
+    r.push_back(0.004);
+  }
+  BoxCountOptions o;
+  o.periodic_x = true;
+  o.columns = {1, 2, 4, 8, 16, 32, 64, 128};
+  const auto a = box_count(xa, y, r, unit, o);
+  const auto b = box_count(xb, y, r, unit, o);
+  ASSERT_EQ(a.counts.size(), 8u);
+  EXPECT_EQ(a.counts, b.counts);
+  EXPECT_DOUBLE_EQ(a.fractal_dimension, b.fractal_dimension);
+  EXPECT_NEAR(a.fractal_dimension, 1.0, 0.05);
+  // Unwrapped x beyond the boundary gives the same as the wrapped values.
+  std::vector<double> xu;
+  for (int i = 0; i < 120; ++i) xu.push_back(0.7 + 0.6 * i / 119.0);
+  EXPECT_EQ(box_count(xu, y, r, unit, o).counts, a.counts);
+}
+
+TEST(AnalysisBoxCount, DiscAtTheBoundaryWrapsOnlyWhenPeriodic) {
+  const std::vector<double> x{0.999}, y{0.5}, r{0.05};
+  // Ten columns of 0.1: the disc reaches column 9 and, wrapped, column 0; rows 4 and 5.
+  EXPECT_EQ(count_boxes(x, y, r, unit, true, 10), 4u);
+  EXPECT_EQ(count_boxes(x, y, r, unit, false, 10), 2u);
+  // A point counts its own box only.
+  EXPECT_EQ(count_boxes(x, y, {}, unit, true, 10), 1u);
+}
+
+TEST(AnalysisBoxCount, DiscOverlapIsExactAtTheCorners) {
+  // Disc at the centre of box (5, 5) of a 10 x 10 grid: the edge neighbours are 0.05
+  // away, the diagonal ones 0.05 sqrt 2 = 0.0707, the next ring 0.15.
+  const std::vector<double> x{0.55}, y{0.55};
+  EXPECT_EQ(count_boxes(x, y, std::vector<double>{0.12}, unit, false, 10), 9u);
+  EXPECT_EQ(count_boxes(x, y, std::vector<double>{0.06}, unit, false, 10), 5u);
+  EXPECT_EQ(count_boxes(x, y, std::vector<double>{0.04}, unit, false, 10), 1u);
+}
+
+TEST(AnalysisBoxCount, BadInputThrows) {
+  const std::vector<double> none;
+  EXPECT_THROW(box_count(none, none, {}, unit), std::invalid_argument);
+  const std::vector<double> x{0.5, 1.5}, y{0.5, 0.5};
+  EXPECT_THROW(box_count(x, y, {}, unit), std::invalid_argument);  // x outside, not periodic
+  const std::vector<double> y_out{0.5, 1.2};
+  BoxCountOptions per;
+  per.periodic_x = true;
+  EXPECT_THROW(box_count(x, y_out, {}, unit, per), std::invalid_argument);  // y never wraps
+  EXPECT_THROW(box_count(x, y, std::vector<double>{0.1}, unit), std::invalid_argument);  // radius length
+  EXPECT_THROW(box_count(x, y, {}, Domain{1, 0, 0, 1}), std::invalid_argument);
+  BoxCountOptions big;
+  big.min_size = 2.0;  // only one size: no fit window
+  EXPECT_THROW(box_count(std::vector<double>{0.5}, std::vector<double>{0.5}, {}, unit, big), std::invalid_argument);
+}
+
+TEST(AnalysisBoxCount, FortyThousandDiscsWellUnderASecond) {
+  // 200 x 200 hexagonal lattice of touching discs, radius 0.5, filling the box.
+  std::vector<double> x, y, r;
+  const double h = std::sqrt(3.0) / 2;
+  for (int j = 0; j < 200; ++j)
+    for (int i = 0; i < 200; ++i) {
+      x.push_back(i + 0.5 * (j % 2) + 0.25);
+      y.push_back(0.5 + j * h);
+      r.push_back(0.5);
+    }
+  const Domain d{0, 200, 0, 0.5 + 199 * h + 0.5};
+  BoxCountOptions o;
+  o.periodic_x = true;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto res = box_count(x, y, r, d, o);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(secs, 0.5);
+  EXPECT_NEAR(res.min_size, 1.0, 1e-12);  // mean diameter
+  EXPECT_NEAR(res.fractal_dimension, 2.0, 0.02);
+  // The centres alone: default min size = the nearest-neighbour distance 1.
+  const auto t1 = std::chrono::steady_clock::now();
+  const auto pts = box_count(x, y, {}, d, o);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count(), 0.5);
+  EXPECT_NEAR(pts.min_size, 1.0, 1e-9);
+  EXPECT_NEAR(pts.fractal_dimension, 2.0, 0.02);
+}
+
+}  // namespace
+}  // namespace crumble
