@@ -90,7 +90,7 @@ std::vector<ParamSpec> make_table() {
       real("stage.compress.wall_vmax", "m/s", "0.5", 0.0, 1e3, "speed limit of the wall (sets impact speeds)", true),
       real("stage.compress.rest_ke", "J", "1.0e-12", 0.0, 1.0, "at rest: kinetic energy per powder below this", true),
       real("stage.compress.rest_wall_speed", "m/s", "1.0e-3", 0.0, 1e3, "at rest: wall speed below this", true),
-      real("stage.compress.max_time", "s", "0.05", 0.0, 1e6, "stop compression after this time even if not at rest", true),
+      real("stage.compress.max_time", "s", "0.02", 0.0, 1e6, "stop compression after this time even if not at rest", true),
       integer("stage.compress.check_every", "steps", "1000", 1, 1e9, "rest criteria checked every N steps"),
       flag("stage.compress.adhesion", "true", "adhesion on during this stage"),
       // stage 3: relaxation by oscillating shear under P_0 (Fig. 2 (2))

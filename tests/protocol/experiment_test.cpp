@@ -1,0 +1,241 @@
+// The staged experiment on small samples: compression to rest, the relaxation's
+// triangle wave, the gray layer's force balance, the fracture end criterion, restart
+// identity after SIGKILL, and the run's error paths.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "io/config.hpp"
+#include "io/log.hpp"
+#include "protocol/experiment.hpp"
+
+namespace fs = std::filesystem;
+using namespace crumble;
+
+namespace {
+// A 16 x 16 sample with short stages. unloading branch rule: with the velocity rule a
+// captured contact below d0 has no equilibrium and chatters at the time-step scale
+// (README), so "at rest" is reached only with the unloading rule.
+const char* small_case = R"(
+[sample]
+nx = 16
+ny = 16
+delta = 1.0
+seed = 3
+[contact]
+chi = 2.0
+branch = "unloading"
+[[stage]]
+type = "compress"
+check_every = 500
+[[stage]]
+type = "relax"
+cycles = 1
+[[stage]]
+type = "fracture"
+max_strain = 0.05
+[output]
+timeseries_every = 100
+checkpoint_every = 5000
+)";
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("crumble_exp_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::size_t col(const std::string& n) const {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == n) return i;
+    throw std::runtime_error("no column " + n);
+  }
+};
+
+Table read_csv(const fs::path& p) {
+  std::ifstream in(p);
+  Table t;
+  std::string line;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> f;
+    std::stringstream ss(l);
+    std::string x;
+    while (std::getline(ss, x, ',')) f.push_back(x);
+    return f;
+  };
+  std::getline(in, line);
+  t.header = split(line);
+  while (std::getline(in, line)) t.rows.push_back(split(line));
+  return t;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Run {
+  ParamSet ps;
+  fs::path dir;
+};
+
+Run run_in_process(const std::string& name, const std::string& toml, const std::vector<std::string>& sets = {}) {
+  Run r{parse_config(toml, "case.toml", "."), scratch(name)};
+  for (const auto& s : sets) apply_override(r.ps, s);
+  Log log((r.dir / "log.txt").string(), true);
+  Experiment x(r.ps, r.dir.string(), log);
+  EXPECT_EQ(x.run(), 0);
+  return r;
+}
+
+struct Cmd {
+  int code;
+  std::string out;
+};
+Cmd sh(const std::string& args) {
+  const std::string cmd = std::string(CRUMBLE_BINARY) + " " + args + " 2>&1";
+  Cmd r{-1, {}};
+  FILE* f = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (f && fgets(buf.data(), buf.size(), f)) r.out += buf.data();
+  const int st = pclose(f);
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+}  // namespace
+
+TEST(Experiment, StagesOnASmallSample) {
+  const auto r = run_in_process("stages", small_case);
+  const auto log = slurp(r.dir / "log.txt");
+  // 1. Compression reaches rest by its criteria (not by the time limit).
+  EXPECT_NE(log.find("stage compress ended: at rest"), std::string::npos) << log;
+  const auto t = read_csv(r.dir / "timeseries.csv");
+  const auto cs = t.col("stage"), cstrain = t.col("strain"), cn = t.col("normal_force"), cwall = t.col("wall_y");
+  // Packing fraction at the end of compression in the physical range of 2D disc packings.
+  double wall_y = 0;
+  for (const auto& row : t.rows)
+    if (row[cs] == "compress") wall_y = std::stod(row[cwall]);
+  const double a0 = 1e-4, pitch = 1.1 * 2 * a0 * 1.03;
+  const double phi = 256 * M_PI * a0 * a0 / (16 * pitch * wall_y);  // radii ~ a0 (Delta = 1%)
+  EXPECT_GT(phi, 0.70);
+  EXPECT_LT(phi, 0.92);
+  // 3. Relaxation: strain follows the triangle wave to +-gamma_0 = 2.35e-2.
+  double smax = -1, smin = 1, last = 0;
+  std::vector<double> normal;
+  for (const auto& row : t.rows)
+    if (row[cs] == "relax") {
+      const double s = std::stod(row[cstrain]);
+      smax = std::max(smax, s);
+      smin = std::min(smin, s);
+      last = s;
+      normal.push_back(std::stod(row[cn]));
+    }
+  EXPECT_NEAR(smax, 2.35e-2, 0.02 * 2.35e-2);
+  EXPECT_NEAR(smin, -2.35e-2, 0.02 * 2.35e-2);
+  EXPECT_NEAR(last, 0.0, 2e-3);
+  // The gray layer's mean vertical contact force balances P_0 * width (width = 16 pitches).
+  double mean = 0;
+  for (std::size_t k = normal.size() / 2; k < normal.size(); ++k) mean += normal[k];
+  mean /= static_cast<double>(normal.size() - normal.size() / 2);
+  EXPECT_NEAR(mean, 100.0 * 16 * pitch, 0.05 * 100.0 * 16 * pitch);
+  // 4. Fracture ends at its strain limit here; results are in summary.json.
+  EXPECT_NE(log.find("strain limit 0.05 reached"), std::string::npos) << log;
+  const auto summary = slurp(r.dir / "summary.json");
+  for (const char* k : {"\"fractal_dimension\"", "\"free_area_fraction\"", "\"crack_powders\"", "\"crack_clusters\"",
+                        "\"fractal_fit_r2\"", "\"wall_seconds\""})
+    EXPECT_NE(summary.find(k), std::string::npos) << k;
+  EXPECT_TRUE(fs::exists(r.dir / "crack_map.png"));
+  EXPECT_TRUE(fs::exists(r.dir / "snapshots.pvd"));
+}
+
+TEST(Experiment, FractureEndsByTheShearDropCriterion) {
+  // drop_fraction close to 1: the first window below 0.99 of the peak held over a tiny
+  // strain ends the stage by the fracture criterion, well before the strain limit.
+  const auto r = run_in_process("drop", small_case,
+                                {"stage.fracture.drop_fraction=0.99", "stage.fracture.hold_strain=0.001",
+                                 "stage.fracture.window=200", "stage.fracture.max_strain=0.2"});
+  const auto log = slurp(r.dir / "log.txt");
+  EXPECT_NE(log.find("stage fracture ended: fractured"), std::string::npos) << log;
+}
+
+TEST(Experiment, KilledAndResumedEqualsUninterrupted) {
+  const auto base = scratch("restart");
+  std::ofstream(base / "case.toml") << small_case;
+  const auto full = base / "full", cut = base / "cut";
+  ASSERT_EQ(sh("run " + (base / "case.toml").string() + " --out " + full.string() + " --threads 2").code, 0);
+  // Start again, kill -9 once a checkpoint exists, resume (with another thread count).
+  const std::string cmd = std::string(CRUMBLE_BINARY) + " run " + (base / "case.toml").string() + " --out " +
+                          cut.string() + " --set output.checkpoint_every=3000 > /dev/null 2>&1 & echo $!";
+  FILE* f = popen(cmd.c_str(), "r");
+  long pid = 0;
+  ASSERT_EQ(fscanf(f, "%ld", &pid), 1);
+  pclose(f);
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!fs::exists(cut / "checkpoint_end_compress.bin") &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // into the relaxation stage
+  ASSERT_EQ(::kill(static_cast<pid_t>(pid), SIGKILL), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ASSERT_FALSE(fs::exists(cut / "summary.json")) << "the run finished before it was killed";
+  const auto rr = sh("run --resume " + cut.string() + " --threads 1");
+  ASSERT_EQ(rr.code, 0) << rr.out;
+  // The final snapshots hold positions and velocities to 17 digits: equal text, equal bits.
+  std::string a, b;
+  for (const auto& e : fs::directory_iterator(full / "snapshots"))
+    if (e.path().filename().string().rfind("end_fracture", 0) == 0 && e.path().extension() == ".dump") a = slurp(e.path());
+  for (const auto& e : fs::directory_iterator(cut / "snapshots"))
+    if (e.path().filename().string().rfind("end_fracture", 0) == 0 && e.path().extension() == ".dump") b = slurp(e.path());
+  ASSERT_FALSE(a.empty());
+  EXPECT_TRUE(a == b) << "final state differs after kill and resume";
+  EXPECT_EQ(slurp(full / "timeseries.csv"), slurp(cut / "timeseries.csv"));
+}
+
+TEST(Experiment, ConfigErrorsStopBeforeWork) {
+  const auto d = scratch("errors");
+  auto expect_error = [&](const std::string& toml, const std::string& needle, const std::string& extra = "") {
+    std::ofstream(d / "case.toml") << toml;
+    const auto r = sh("run " + (d / "case.toml").string() + " --out " + (d / "out").string() + " " + extra);
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_NE(r.out.find(needle), std::string::npos) << "expected '" << needle << "' in: " << r.out;
+    EXPECT_FALSE(fs::exists(d / "out")) << "work started despite the error";
+  };
+  std::string c = small_case;
+  expect_error(std::string(c).replace(c.find("nx = 16"), 7, "nz = 16"), "sample.nx");  // nearest valid name
+  expect_error(std::string(c).replace(c.find("ny = 16"), 7, "ny = 4"), "sample.ny = 4 is too small");
+  expect_error(std::string(c).replace(c.find("cycles = 1"), 10, "cycles = \"two\""), "stage.relax.cycles");
+  expect_error(std::string(c).replace(c.find("delta = 1.0"), 11, "delta = 40.0"), "[0, 30]");
+  expect_error(c, "stage.relax.wobble", "--set stage.relax.wobble=1");
+  expect_error(std::string(c).replace(c.find("type = \"relax\""), 14, "type = \"relaxx\""), "unknown stage type");
+}
+
+TEST(Experiment, BlowUpNamesStepAndPowderAndKeepsCheckpoint) {
+  const auto d = scratch("blowup");
+  std::ofstream(d / "case.toml") << small_case;
+  // A time step far above the contact period makes overlaps explode on the first impacts.
+  const auto r = sh("run " + (d / "case.toml").string() + " --out " + (d / "out").string() +
+                    " --set time.dt=2e-6 --set output.check_every=10 --set output.checkpoint_every=10");
+  EXPECT_EQ(r.code, 1) << r.out;
+  const auto log = slurp(d / "out" / "log.txt");
+  EXPECT_NE(log.find("BLOW-UP at step"), std::string::npos) << log;
+  EXPECT_NE(log.find("powders"), std::string::npos) << log;
+  EXPECT_NE(log.find("time step"), std::string::npos) << log;  // the likely cause
+  EXPECT_TRUE(fs::exists(d / "out" / "checkpoint.bin"));
+}
