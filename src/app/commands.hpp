@@ -28,6 +28,8 @@ int bench_command(const BenchOptions& o);
 
 int params_command();
 
+int sweep_command(const std::string& file, const std::string& out, bool figures);
+
 int analyze_command(const std::string& dir, const std::vector<std::string>& sets);
 
 }  // namespace crumble

@@ -37,6 +37,13 @@ int main(int argc, char** argv) {
   analyze->add_option("rundir", an_dir, "run directory")->required()->check(CLI::ExistingDirectory);
   analyze->add_option("--set", an_sets, "analysis.KEY=VALUE (repeatable)");
 
+  std::string sw_file, sw_out;
+  bool sw_nofig = false;
+  auto* sweep = app.add_subcommand("sweep", "grid of runs over chi, Delta and seeds (local cores, or mpirun ranks)");
+  sweep->add_option("sweep", sw_file, "sweep TOML file")->required()->check(CLI::ExistingFile);
+  sweep->add_option("--out", sw_out, "sweep directory (default: the file's 'out' or runs/<name>)");
+  sweep->add_flag("--no-figures", sw_nofig, "tables only");
+
   std::string bc_csv, bc_domain;
   bool bc_periodic = false;
   auto* boxcount = app.add_subcommand("boxcount", "box-counting fractal dimension of points or discs in a CSV");
@@ -53,6 +60,7 @@ int main(int argc, char** argv) {
   if (*run) return crumble::run_command(ro);
   if (*bench) return crumble::bench_command(bo);
   if (*params) return crumble::params_command();
+  if (*sweep) return crumble::sweep_command(sw_file, sw_out, !sw_nofig);
   if (*analyze) return crumble::analyze_command(an_dir, an_sets);
   if (*boxcount) return crumble::boxcount_command(bc_csv, bc_domain, bc_periodic);
   return 2;

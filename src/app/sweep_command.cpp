@@ -1,0 +1,164 @@
+// `crumble sweep SWEEP.toml`: runs the grid on the local cores, or, under mpirun,
+// spreads it over the ranks with a work queue (rank 0 hands out points and also runs
+// them; the others ask for the next point when idle).
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <cstdlib>
+#include <filesystem>
+#include <thread>
+
+#include <fmt/format.h>
+
+#ifdef CRUMBLE_HAVE_MPI
+#include <mpi.h>
+#endif
+
+#include "app/commands.hpp"
+#include "core/parameters.hpp"
+#include "protocol/sweep.hpp"
+
+namespace crumble {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string self_exe() { return fs::canonical("/proc/self/exe").string(); }
+
+void local_pool(const SweepPlan& plan, const std::string& exe) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int slots = plan.parallel > 0 ? plan.parallel : std::max(1, cores / plan.threads_per_run);
+  std::vector<std::thread> workers;
+  std::size_t next = 0;
+  std::mutex m;
+  for (int s = 0; s < slots; ++s)
+    workers.emplace_back([&] {
+      for (;;) {
+        std::size_t k;
+        {
+          std::lock_guard<std::mutex> g(m);
+          if (next >= plan.points.size()) return;
+          k = next++;
+        }
+        const auto& pt = plan.points[k];
+        const bool todo = !run_arguments(plan, pt, exe).empty();
+        const int rc = run_point(plan, pt, exe);
+        std::lock_guard<std::mutex> g(m);
+        fmt::print(stderr, "[sweep] {} {} ({}/{})\n", pt.name, !todo ? "already done" : rc == 0 ? "done" : fmt::format("FAILED (exit {})", rc),
+                   k + 1, plan.points.size());
+      }
+    });
+  for (auto& w : workers) w.join();
+}
+
+#ifdef CRUMBLE_HAVE_MPI
+constexpr int tag_request = 1, tag_job = 2;
+
+void mpi_queue(const SweepPlan& plan, const std::string& exe, int rank, int size) {
+  const int n = static_cast<int>(plan.points.size());
+  if (rank != 0) {
+    for (;;) {
+      int dummy = 0, job = -1;
+      MPI_Send(&dummy, 1, MPI_INT, 0, tag_request, MPI_COMM_WORLD);
+      MPI_Recv(&job, 1, MPI_INT, 0, tag_job, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      if (job < 0) return;
+      const int rc = run_point(plan, plan.points[job], exe);
+      fmt::print(stderr, "[sweep rank {}] {} {}\n", rank, plan.points[job].name, rc == 0 ? "done" : "FAILED");
+    }
+  }
+  // Rank 0: serve requests while running points itself in a child process.
+  int next = 0, stopped = 0;
+  std::thread own;
+  std::atomic<bool> own_busy{false};
+  while (stopped < size - 1 || next < n || own_busy) {
+    int flag = 0;
+    MPI_Status st;
+    MPI_Iprobe(MPI_ANY_SOURCE, tag_request, MPI_COMM_WORLD, &flag, &st);
+    if (flag) {
+      int dummy;
+      MPI_Recv(&dummy, 1, MPI_INT, st.MPI_SOURCE, tag_request, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      int job = next < n ? next++ : -1;
+      if (job < 0) ++stopped;
+      MPI_Send(&job, 1, MPI_INT, st.MPI_SOURCE, tag_job, MPI_COMM_WORLD);
+      continue;
+    }
+    if (!own_busy && next < n) {
+      if (own.joinable()) own.join();
+      const int job = next++;
+      own_busy = true;
+      own = std::thread([&, job] {
+        const int rc = run_point(plan, plan.points[job], exe);
+        fmt::print(stderr, "[sweep rank 0] {} {}\n", plan.points[job].name, rc == 0 ? "done" : "FAILED");
+        own_busy = false;
+      });
+      continue;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (own.joinable()) own.join();
+}
+#endif
+
+void make_figures(const std::string& out) {
+  const fs::path script = fs::path(CRUMBLE_SOURCE_DIR) / "tools" / "figures.py";
+  const std::string py = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  if (!fs::exists(script)) {
+    fmt::print(stderr, "[sweep] figures skipped: {} not found\n", script.string());
+    return;
+  }
+  const std::string cmd = fmt::format("{} '{}' '{}'", py, script.string(), out);
+  if (std::system(cmd.c_str()) != 0) fmt::print(stderr, "[sweep] figures failed; run: {}\n", cmd);
+}
+}  // namespace
+
+int sweep_command(const std::string& file, const std::string& out, bool figures) {
+  int rank = 0, size = 1;
+#ifdef CRUMBLE_HAVE_MPI
+  const bool under_mpi = std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE");
+  if (under_mpi) {
+    MPI_Init(nullptr, nullptr);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+  }
+#endif
+  SweepPlan plan;
+  int rc = 0;
+  try {
+    plan = load_sweep(file, out);
+  } catch (const ConfigError& e) {
+    if (rank == 0) fmt::print(stderr, "error: {}\n", e.what());
+    rc = 2;
+  }
+  if (rc == 0) {
+    if (rank == 0) {
+      fs::create_directories(plan.out);
+      fmt::print(stderr, "[sweep] {} runs ({} chi x Delta x seeds) into {}/, {} rank(s), {} thread(s) per run\n",
+                 plan.points.size(), plan.points.size(), plan.out, size, plan.threads_per_run);
+    }
+    const std::string exe = self_exe();
+#ifdef CRUMBLE_HAVE_MPI
+    if (size > 1) {
+      MPI_Barrier(MPI_COMM_WORLD);
+      mpi_queue(plan, exe, rank, size);
+    } else {
+      local_pool(plan, exe);
+    }
+#else
+    local_pool(plan, exe);
+#endif
+    if (rank == 0) {
+      write_sweep_tables(plan);
+      fmt::print(stderr, "[sweep] tables: {0}/sweep.csv, {0}/breakpoints.csv\n", plan.out);
+      if (figures) make_figures(plan.out);
+    }
+  }
+#ifdef CRUMBLE_HAVE_MPI
+  if (size > 1 || std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE")) MPI_Finalize();
+#endif
+  return rc;
+}
+
+}  // namespace crumble

@@ -1,0 +1,197 @@
+#include "protocol/sweep.hpp"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "analysis/breakpoint.hpp"
+#include "core/parameters.hpp"
+
+extern char** environ;
+
+namespace crumble {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::vector<double> numbers(const toml::table& t, const std::string& key, const std::string& src) {
+  std::vector<double> out;
+  const auto* n = t.get(key);
+  if (!n) return out;
+  const auto* a = n->as_array();
+  if (!a || a->empty())
+    throw ConfigError(fmt::format("{}:{}: '{}' must be a non-empty array of numbers", src, n->source().begin.line, key));
+  for (const auto& e : *a) {
+    if (auto f = e.as_floating_point()) out.push_back(f->get());
+    else if (auto i = e.as_integer()) out.push_back(static_cast<double>(i->get()));
+    else throw ConfigError(fmt::format("{}:{}: '{}' must hold numbers only", src, e.source().begin.line, key));
+  }
+  return out;
+}
+
+std::string literal(const toml::node& n) {
+  std::ostringstream ss;
+  if (auto s = n.as_string()) return s->get();
+  ss << toml::toml_formatter(n);
+  // toml_formatter of a scalar gives its literal
+  return ss.str();
+}
+
+// The top-level numeric value of "key" in a summary.json written by crumble ("" if absent or null).
+std::string json_value(const std::string& text, const std::string& key) {
+  const std::string k = "\"" + key + "\": ";
+  const auto p = text.find(k);
+  if (p == std::string::npos) return "";
+  const auto b = p + k.size();
+  const auto e = text.find_first_of(",\n}", b);
+  std::string v = text.substr(b, e - b);
+  return v == "null" ? "" : v;
+}
+}  // namespace
+
+SweepPlan load_sweep(const std::string& path, const std::string& out_override) {
+  toml::table t;
+  try {
+    t = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(fmt::format("{}:{}:{}: {}", path, e.source().begin.line, e.source().begin.column, e.description()));
+  }
+  const std::set<std::string> known = {"base", "out", "chi", "delta", "seeds", "threads_per_run", "parallel", "set"};
+  for (auto&& [k, v] : t) {
+    const std::string key(k.str());
+    if (!known.count(key)) {
+      std::vector<std::string> all(known.begin(), known.end());
+      throw ConfigError(fmt::format("{}:{}: unknown sweep key '{}'; nearest valid: {}", path, v.source().begin.line, key,
+                                    fmt::join(nearest_keys(key, all), ", ")));
+    }
+  }
+  SweepPlan plan;
+  const fs::path dir = fs::absolute(path).parent_path();
+  const auto base = t["base"].value<std::string>();
+  if (!base) throw ConfigError(fmt::format("{}: 'base' (the run config of every point) is required", path));
+  plan.base = fs::absolute(dir / *base).string();
+  if (!fs::exists(plan.base)) throw ConfigError(fmt::format("{}: base config '{}' does not exist", path, plan.base));
+  plan.out = !out_override.empty() ? out_override
+             : t["out"].value<std::string>() ? (dir / *t["out"].value<std::string>()).string()
+                                             : (fs::path("runs") / fs::path(path).stem()).string();
+  auto chis = numbers(t, "chi", path), deltas = numbers(t, "delta", path), seeds = numbers(t, "seeds", path);
+  if (chis.empty()) throw ConfigError(fmt::format("{}: 'chi' (array of adhesion strengths, %) is required", path));
+  if (deltas.empty()) throw ConfigError(fmt::format("{}: 'delta' (array of size-distribution widths, %) is required", path));
+  if (seeds.empty()) seeds = {1};
+  for (double c : chis)
+    if (c < 0 || c > 50) throw ConfigError(fmt::format("{}: chi = {} is out of range [0, 50] %", path, c));
+  for (double d : deltas)
+    if (d < 0 || d > 30) throw ConfigError(fmt::format("{}: delta = {} is out of range [0, 30] %", path, d));
+  plan.threads_per_run = static_cast<int>(t["threads_per_run"].value_or(1));
+  plan.parallel = static_cast<int>(t["parallel"].value_or(0));
+  if (plan.threads_per_run < 1 || plan.threads_per_run > 1024)
+    throw ConfigError(fmt::format("{}: threads_per_run = {} must be in [1, 1024]", path, plan.threads_per_run));
+  if (plan.parallel < 0) throw ConfigError(fmt::format("{}: parallel = {} must be >= 0", path, plan.parallel));
+  if (const auto* s = t["set"].as_table())
+    for (auto&& [k, v] : *s) {
+      const std::string key(k.str());
+      if (!find_param(key)) {
+        std::vector<std::string> all;
+        for (const auto& p : parameter_table()) all.push_back(p.key);
+        throw ConfigError(fmt::format("{}:{}: [set] unknown parameter '{}'; nearest valid: {}", path,
+                                      v.source().begin.line, key, fmt::join(nearest_keys(key, all), ", ")));
+      }
+      plan.sets.push_back(key + "=" + (v.is_string() ? "\"" + literal(v) + "\"" : literal(v)));
+    }
+  for (double c : chis)
+    for (double d : deltas)
+      for (double s : seeds) {
+        SweepPoint p{c, d, static_cast<long>(s), fmt::format("chi{:g}_delta{:g}_seed{}", c, d, static_cast<long>(s))};
+        plan.points.push_back(p);
+      }
+  return plan;
+}
+
+std::vector<std::string> run_arguments(const SweepPlan& plan, const SweepPoint& pt, const std::string& exe) {
+  const fs::path dir = fs::path(plan.out) / pt.name;
+  if (fs::exists(dir / "summary.json")) return {};
+  const std::string threads = std::to_string(plan.threads_per_run);
+  if (fs::exists(dir / "checkpoint.bin")) return {exe, "run", "--resume", dir.string(), "--threads", threads};
+  std::vector<std::string> a = {exe, "run", plan.base, "--out", dir.string(), "--force", "--threads", threads};
+  for (const auto& s : plan.sets) a.insert(a.end(), {"--set", s});
+  a.insert(a.end(), {"--set", fmt::format("contact.chi={}", pt.chi), "--set", fmt::format("sample.delta={}", pt.delta),
+                     "--set", fmt::format("sample.seed={}", pt.seed)});
+  return a;
+}
+
+int run_point(const SweepPlan& plan, const SweepPoint& pt, const std::string& exe) {
+  const auto args = run_arguments(plan, pt, exe);
+  if (args.empty()) return 0;
+  fs::create_directories(plan.out);
+  const std::string console = (fs::path(plan.out) / (pt.name + ".console.txt")).string();
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, console.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) return 127;
+  int st = 0;
+  waitpid(pid, &st, 0);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 128;
+}
+
+void write_sweep_tables(const SweepPlan& plan) {
+  const std::vector<std::string> keys = {"particles",        "fractal_dimension", "fractal_fit_r2", "free_area_fraction",
+                                         "mean_coordination", "crack_powders",     "crack_clusters", "broken_contacts",
+                                         "wall_seconds"};
+  std::ofstream csv(fs::path(plan.out) / "sweep.csv");
+  csv << "chi,delta,seed,run_dir,status";
+  for (const auto& k : keys) csv << "," << k;
+  csv << "\n";
+  std::map<double, std::map<double, std::vector<double>>> sf;  // chi -> delta -> S_f per seed
+  for (const auto& pt : plan.points) {
+    const fs::path sum = fs::path(plan.out) / pt.name / "summary.json";
+    std::string text;
+    if (fs::exists(sum)) {
+      std::ifstream in(sum);
+      std::stringstream ss;
+      ss << in.rdbuf();
+      text = ss.str();
+    }
+    csv << fmt::format("{},{},{},{},{}", pt.chi, pt.delta, pt.seed, pt.name, text.empty() ? "failed" : "done");
+    for (const auto& k : keys) csv << "," << (text.empty() ? "" : json_value(text, k));
+    csv << "\n";
+    const std::string v = text.empty() ? "" : json_value(text, "free_area_fraction");
+    if (!v.empty()) sf[pt.chi][pt.delta].push_back(std::stod(v));
+  }
+  std::ofstream bp(fs::path(plan.out) / "breakpoints.csv");
+  bp << "chi,delta_g,slope_left,slope_right,rms,points\n";
+  for (const auto& [chi, byd] : sf) {
+    std::vector<double> x, y;
+    for (const auto& [d, vals] : byd) {
+      x.push_back(d);
+      double m = 0;
+      for (double v : vals) m += v;
+      y.push_back(m / static_cast<double>(vals.size()));
+    }
+    if (x.size() >= 4) {
+      const auto f = fit_breakpoint(x, y);
+      bp << fmt::format("{},{},{},{},{},{}\n", chi, f.breakpoint, f.slope_left, f.slope_right, f.rms, x.size());
+    } else {
+      bp << fmt::format("{},,,,,{}\n", chi, x.size());
+    }
+  }
+}
+
+}  // namespace crumble

@@ -1,0 +1,36 @@
+#pragma once
+// A sweep: a grid over chi, Delta and seeds on top of a base run config. Each grid
+// point is one `crumble run` in its own directory; finished runs are kept, interrupted
+// ones resume from their checkpoints.
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace crumble {
+
+struct SweepPoint {
+  double chi = 0, delta = 0;
+  long seed = 1;
+  std::string name;  // run directory name inside the sweep directory
+};
+
+struct SweepPlan {
+  std::string base;                 // base run config (absolute path)
+  std::string out;                  // sweep directory
+  std::vector<SweepPoint> points;
+  std::vector<std::string> sets;    // key=value overrides for every run
+  int threads_per_run = 1;
+  int parallel = 0;                 // local concurrent runs (0: cores / threads_per_run)
+};
+
+// Reads SWEEP.toml; throws ConfigError naming the bad key or value.
+SweepPlan load_sweep(const std::string& path, const std::string& out_override);
+// The command line of one run: fresh, or --resume when a checkpoint exists; empty when
+// the run is already done (summary.json present).
+std::vector<std::string> run_arguments(const SweepPlan& plan, const SweepPoint& pt, const std::string& exe);
+// Runs one point as a child process (stdout/stderr to <run>.console.txt); returns its exit code.
+int run_point(const SweepPlan& plan, const SweepPoint& pt, const std::string& exe);
+// sweep.csv (one row per run) and breakpoints.csv (Delta_g per chi from S_f(Delta)).
+void write_sweep_tables(const SweepPlan& plan);
+
+}  // namespace crumble
