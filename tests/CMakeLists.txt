@@ -8,3 +8,4 @@ target_compile_definitions(crumble_tests PRIVATE
   CRUMBLE_BINARY="$<TARGET_FILE:crumble>")
 add_dependencies(crumble_tests crumble)
 gtest_discover_tests(crumble_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+add_test(NAME FiguresSelftest COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/figures_selftest.sh)

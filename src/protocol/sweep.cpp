@@ -176,7 +176,7 @@ void write_sweep_tables(const SweepPlan& plan) {
     if (!v.empty()) sf[pt.chi][pt.delta].push_back(std::stod(v));
   }
   std::ofstream bp(fs::path(plan.out) / "breakpoints.csv");
-  bp << "chi,delta_g,slope_left,slope_right,rms,points\n";
+  bp << "chi,delta_g,slope_left,slope_right,rms,points,y_break\n";
   for (const auto& [chi, byd] : sf) {
     std::vector<double> x, y;
     for (const auto& [d, vals] : byd) {
@@ -187,9 +187,10 @@ void write_sweep_tables(const SweepPlan& plan) {
     }
     if (x.size() >= 4) {
       const auto f = fit_breakpoint(x, y);
-      bp << fmt::format("{},{},{},{},{},{}\n", chi, f.breakpoint, f.slope_left, f.slope_right, f.rms, x.size());
+      bp << fmt::format("{},{},{},{},{},{},{}\n", chi, f.breakpoint, f.slope_left, f.slope_right, f.rms, x.size(),
+                        f.y_break);
     } else {
-      bp << fmt::format("{},,,,,{}\n", chi, x.size());
+      bp << fmt::format("{},,,,,{},\n", chi, x.size());
     }
   }
 }

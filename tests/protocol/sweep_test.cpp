@@ -1,0 +1,105 @@
+// Sweeps: a tiny grid run serially and on 2 MPI ranks gives the same table; finished
+// runs are kept; bad sweep files are refused with the key named.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+const char* tiny_base = R"(
+[sample]
+nx = 12
+ny = 12
+[contact]
+chi = 1.0
+[[stage]]
+type = "compress"
+max_time = 0.002
+[[stage]]
+type = "relax"
+cycles = 0.5
+[[stage]]
+type = "fracture"
+max_strain = 0.03
+[output]
+timeseries_every = 1000
+checkpoint_every = 0
+)";
+
+struct Cmd {
+  int code;
+  std::string out;
+};
+Cmd sh(const std::string& cmd) {
+  Cmd r{-1, {}};
+  FILE* f = popen((cmd + " 2>&1").c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (f && fgets(buf.data(), buf.size(), f)) r.out += buf.data();
+  const int st = pclose(f);
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+fs::path setup(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("crumble_sweep_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  std::ofstream(d / "base.toml") << tiny_base;
+  std::ofstream(d / "sweep.toml") << "base = \"base.toml\"\nchi = [1.0, 3.0]\ndelta = [0.0, 2.0]\nseeds = [5]\n"
+                                     "threads_per_run = 1\n[set]\n\"stage.relax.gamma0\" = 0.01\n";
+  return d;
+}
+
+// sweep.csv without its wall_seconds column (the only one that depends on the machine).
+std::string table(const fs::path& p) {
+  std::ifstream in(p);
+  std::string line, out;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+}  // namespace
+
+TEST(Sweep, SerialAndTwoMpiRanksGiveTheSameTable) {
+  const auto d = setup("mpi");
+  const std::string exe = CRUMBLE_BINARY;
+  const auto serial = sh(exe + " sweep " + (d / "sweep.toml").string() + " --out " + (d / "serial").string() + " --no-figures");
+  ASSERT_EQ(serial.code, 0) << serial.out;
+  const auto t = table(d / "serial" / "sweep.csv");
+  EXPECT_EQ(std::count(t.begin(), t.end(), '\n'), 5) << t;  // header + 2 x 2 runs
+  EXPECT_EQ(t.find("failed"), std::string::npos) << t;
+  EXPECT_NE(t.find("chi1_delta2_seed5"), std::string::npos) << t;
+  EXPECT_TRUE(fs::exists(d / "serial" / "breakpoints.csv"));
+  const auto mpi = sh("mpirun --allow-run-as-root --oversubscribe -np 2 " + exe + " sweep " + (d / "sweep.toml").string() +
+                      " --out " + (d / "mpi").string() + " --no-figures");
+  ASSERT_EQ(mpi.code, 0) << mpi.out;
+  EXPECT_EQ(t, table(d / "mpi" / "sweep.csv"));
+  // Both ranks worked.
+  EXPECT_NE(mpi.out.find("[sweep rank 0]"), std::string::npos) << mpi.out;
+  EXPECT_NE(mpi.out.find("[sweep rank 1]"), std::string::npos) << mpi.out;
+}
+
+TEST(Sweep, FinishedRunsAreKeptAndBadKeysRefused) {
+  const auto d = setup("resume");
+  const std::string exe = CRUMBLE_BINARY;
+  ASSERT_EQ(sh(exe + " sweep " + (d / "sweep.toml").string() + " --out " + (d / "o").string() + " --no-figures").code, 0);
+  const auto again = sh(exe + " sweep " + (d / "sweep.toml").string() + " --out " + (d / "o").string() + " --no-figures");
+  ASSERT_EQ(again.code, 0);
+  std::size_t kept = 0;
+  for (std::size_t p = again.out.find("already done"); p != std::string::npos; p = again.out.find("already done", p + 1)) ++kept;
+  EXPECT_EQ(kept, 4u) << again.out;
+  std::ofstream(d / "bad.toml") << "base = \"base.toml\"\nchi = [1.0]\ndeltas = [0.0]\n";
+  const auto bad = sh(exe + " sweep " + (d / "bad.toml").string() + " --no-figures");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.out.find("'deltas'"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("delta"), std::string::npos) << bad.out;
+  std::ofstream(d / "bad2.toml") << "base = \"base.toml\"\nchi = [1.0]\ndelta = [0.0]\n[set]\n\"contact.chii\" = 2\n";
+  const auto bad2 = sh(exe + " sweep " + (d / "bad2.toml").string() + " --no-figures");
+  EXPECT_EQ(bad2.code, 2);
+  EXPECT_NE(bad2.out.find("contact.chi"), std::string::npos) << bad2.out;
+}
