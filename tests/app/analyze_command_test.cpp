@@ -1,0 +1,96 @@
+// `crumble analyze` recomputes the crack analysis of a finished run with other
+// thresholds; `crumble boxcount` prints one JSON object.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+struct Cmd {
+  int code;
+  std::string out;
+};
+Cmd sh(const std::string& args) {
+  Cmd r{-1, {}};
+  FILE* f = popen((std::string(CRUMBLE_BINARY) + " " + args + " 2>&1").c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (f && fgets(buf.data(), buf.size(), f)) r.out += buf.data();
+  const int st = pclose(f);
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+long json_int(const std::string& text, const std::string& key) {
+  const auto p = text.find("\"" + key + "\": ");
+  if (p == std::string::npos) return -1;
+  return std::stol(text.substr(p + key.size() + 4));
+}
+}  // namespace
+
+TEST(AnalyzeCommand, RecomputesWithOtherThresholds) {
+  const fs::path d = fs::temp_directory_path() / "crumble_analyze";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  std::ofstream(d / "case.toml") << R"(
+[sample]
+nx = 14
+ny = 14
+[[stage]]
+type = "compress"
+max_time = 0.002
+[[stage]]
+type = "relax"
+cycles = 0.5
+[[stage]]
+type = "fracture"
+max_strain = 0.1
+)";
+  ASSERT_EQ(sh("run " + (d / "case.toml").string() + " --out " + (d / "run").string()).code, 0);
+  const auto first = slurp(d / "run" / "summary.json");
+  const long broken = json_int(first, "broken_contacts"), before_cut = json_int(first, "crack_powders_before_cut");
+  ASSERT_GT(broken, 0) << first;
+  // Keep every cluster: all crack powders count.
+  auto r = sh("analyze " + (d / "run").string() + " --set analysis.min_cluster=1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto all = slurp(d / "run" / "summary.json");
+  EXPECT_EQ(json_int(all, "crack_powders"), before_cut);
+  EXPECT_EQ(json_int(all, "broken_contacts"), broken);  // same snapshots, same contacts
+  // Drop every cluster.
+  r = sh("analyze " + (d / "run").string() + " --set analysis.min_cluster=1000000");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto none = slurp(d / "run" / "summary.json");
+  EXPECT_EQ(json_int(none, "crack_powders"), 0);
+  EXPECT_EQ(json_int(none, "crack_clusters"), 0);
+  EXPECT_NE(none.find("\"fractal_dimension\": null"), std::string::npos);
+  // Only analysis keys may change.
+  r = sh("analyze " + (d / "run").string() + " --set contact.chi=3");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("analysis"), std::string::npos) << r.out;
+}
+
+TEST(AnalyzeCommand, BoxcountPrintsJsonForALine) {
+  const fs::path d = fs::temp_directory_path() / "crumble_boxcount";
+  fs::create_directories(d);
+  std::ofstream f(d / "line.csv");
+  f << "x,y\n";
+  for (int k = 0; k < 4000; ++k) f << k * 0.00025 << ",0.5\n";
+  f.close();
+  const auto r = sh("boxcount " + (d / "line.csv").string() + " --domain 0,1,0,1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto p = r.out.find("\"fractal_dimension\": ");
+  ASSERT_NE(p, std::string::npos) << r.out;
+  EXPECT_NEAR(std::stod(r.out.substr(p + 21)), 1.0, 0.05);
+  EXPECT_EQ(sh("boxcount " + (d / "nothere.csv").string()).code, 2);
+}
