@@ -47,7 +47,7 @@ class BinaryReader {
     const auto n = get<std::uint64_t>();
     need(n * sizeof(T));
     v.resize(n);
-    std::memcpy(v.data(), buf_.data() + pos_, n * sizeof(T));
+    std::memcpy(static_cast<void*>(v.data()), buf_.data() + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);
   }
   std::string get_str() {
