@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "analysis/layer_contacts.hpp"
 #include "io/crack_map_png.hpp"
 #include "io/json.hpp"
 
@@ -24,6 +25,11 @@ RunAnalysis analyze_fracture(const Particles& p, const Box& box,
     std::set_difference(initial.begin(), initial.end(), final_contacts.begin(), final_contacts.end(),
                         std::back_inserter(lost));
     r.broken_contacts = lost.size();
+  }
+  // Contacts inside the boundary layers never break but connect clusters along them.
+  for (const auto& [a, b] : layer_contacts(p, box)) {
+    ini.push_back({a, b});
+    fin.push_back({a, b});
   }
   r.cracks = find_cracks(std::span<const std::int64_t>(p.id), ini, fin, CrackOptions{o.lost_contacts, o.min_cluster});
 
