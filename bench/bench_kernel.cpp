@@ -1,4 +1,5 @@
-// Google Benchmark targets for the hot loops on the standard bench system.
+// Google Benchmark targets for the hot loops on the standard bench system
+// (docs/performance.md). Run with OMP_NUM_THREADS=1 for per-core figures.
 #include <benchmark/benchmark.h>
 
 #include "contact/pair_kernel.hpp"
@@ -19,16 +20,23 @@ crumble::Engine& system_for(double chi) {
   return e1;
 }
 
+void per_pair(benchmark::State& st, std::size_t pairs) {
+  st.counters["pairs"] = static_cast<double>(pairs);
+  st.counters["ns_per_pair"] = benchmark::Counter(static_cast<double>(pairs) * static_cast<double>(st.iterations()),
+                                                  benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// Packing the powders for the pair loop, then the pair loop alone (history not
+// advanced, so that repeating it on one state stays representative).
 void BM_PairForces(benchmark::State& st) {
   auto& e = system_for(static_cast<double>(st.range(0)));
   auto& cl = e.contacts_mut();
-  for (auto _ : st) benchmark::DoNotOptimize(crumble::pair_forces(e.p, e.box, cl, e.cp, e.set.dt));
-  st.counters["pairs"] = static_cast<double>(cl.size());
-  st.counters["ns_per_pair"] = benchmark::Counter(static_cast<double>(cl.size()) * st.iterations(),
-                                                  benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  for (auto _ : st) benchmark::DoNotOptimize(crumble::pair_forces(e.p, e.box, cl, e.cp, e.set.dt, false));
+  per_pair(st, cl.size());
 }
 BENCHMARK(BM_PairForces)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+// The per-powder sums alone.
 void BM_Gather(benchmark::State& st) {
   auto& e = system_for(0.0);
   for (auto _ : st) crumble::gather_forces(e.p, e.contacts());
@@ -36,6 +44,18 @@ void BM_Gather(benchmark::State& st) {
 }
 BENCHMARK(BM_Gather)->Unit(benchmark::kMicrosecond);
 
+// The fused force pass (pair loop + per-powder sums, no kick) on a packed state.
+void BM_ForcePass(benchmark::State& st) {
+  auto& e = system_for(static_cast<double>(st.range(0)));
+  auto& cl = e.contacts_mut();
+  crumble::pack_particles(e.p, cl);
+  for (auto _ : st)
+    benchmark::DoNotOptimize(crumble::pair_forces_gather(e.p, e.box, cl, e.cp, e.set.dt, false, nullptr, true));
+  per_pair(st, cl.size());
+}
+BENCHMARK(BM_ForcePass)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// Whole steps (kick + drift + rebuild check, force pass + kick).
 void BM_Step(benchmark::State& st) {
   auto& e = system_for(static_cast<double>(st.range(0)));
   for (auto _ : st) e.step();

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "contact/lanes.hpp"
+
 namespace crumble {
 
 // Which overlaps count as "departing".
@@ -18,12 +20,14 @@ struct PaperAdhesion {
   static double d0(double chi_percent, double ai, double aj) { return 0.01 * chi_percent * (ai + aj); }
   // Constant subtracted on departure: k_H d0^(3/2).
   static double pull(double kH, double d0) { return kH * d0 * std::sqrt(d0); }
-  static double f_n(double f_in, double pull, bool departing) { return departing ? f_in - pull : f_in; }
+  template <class T, class M>
+  static T f_n(T f_in, T pull, M departing) { return select(departing, f_in - pull, f_in); }
 };
 
 struct NoAdhesion {
   static constexpr bool enabled = false;
-  static double f_n(double f_in, double, bool) { return f_in; }
+  template <class T, class M>
+  static T f_n(T f_in, T, M) { return f_in; }
 };
 
 }  // namespace crumble

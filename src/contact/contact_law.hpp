@@ -23,7 +23,7 @@ struct ContactParams {
 // History kept per contact.
 struct ContactHistory {
   double ds = 0.0;    // tangential displacement [m]
-  double dmax = 0.0;  // largest overlap reached [m]
+  double dmax = 0.0;  // largest overlap reached [m]; tracked under BranchRule::Unloading only
 };
 
 // Relative kinematics of a pair, n pointing from i to j.
@@ -38,20 +38,59 @@ struct PairForce {
   double fs;  // tangential force on i along t [N]
 };
 
+// The scalar constants of the law, loaded once outside a pair loop.
+struct LawConstants {
+  double eta_n, eta_s, s, mu;
+  explicit LawConstants(const ContactParams& p) : eta_n(p.eta_n), eta_s(p.eta_s), s(p.s), mu(p.mu) {}
+};
+
 template <class Adh>
 struct ContactLaw {
-  // kH and pull are per-pair constants (see Hertz::k_H, PaperAdhesion::pull).
+  // The law with the branch rule and the friction cap fixed at compile time (what the
+  // pair loop uses: no run-time branch left). kH and pull are per-pair constants (see
+  // Hertz::k_H, PaperAdhesion::pull); sd = sqrt(d), computed by the caller (the pair
+  // loop computes it with the geometry). T: double, or V8d for 8 pairs at once
+  // (contact/lanes.hpp); ds and dmax are updated in place, fn and fs are outputs.
+  //
+  // dt = 0 evaluates the force from the stored tangential displacement without
+  // advancing it (the kernels' initial force pass).
+  //
+  // dmax is read and updated only under BranchRule::Unloading; under Velocity it is
+  // passed through as it is.
+  template <BranchRule B, FrictionCap C, class T>
+  static void eval_v(const LawConstants& p, T kH, T pull, T d, T sd, T ddot, T vt, double dt, T& ds, T& dmax,
+                     T& fn, T& fs) {
+    const T fin = NormalDamping::f_in(Hertz::elastic(kH, d, sd), p.eta_n, ddot);
+    auto departing = ddot < 0.0;
+    if constexpr (B == BranchRule::Unloading) {
+      dmax = select(d > dmax, d, dmax);
+      departing = d < dmax;
+    }
+    fn = Adh::f_n(fin, pull, departing);
+    ds = ds + vt * dt;
+    const T Ks = p.s * Hertz::secant(kH, sd);
+    fs = CoulombSpring::force(ds, vt, Ks, p.eta_s, CoulombSpring::cap_t<C>(p.mu, fn, pull));
+  }
+
+  template <BranchRule B, FrictionCap C>
+  static PairForce eval_t(const LawConstants& p, double kH, double pull, const PairKinematics& k, double dt,
+                          ContactHistory& h) {
+    PairForce f;
+    eval_v<B, C>(p, kH, pull, k.d, std::sqrt(k.d), k.ddot, k.vt, dt, h.ds, h.dmax, f.fn, f.fs);
+    return f;
+  }
+
+  // Run-time choice of the branch rule and cap (tests, reference kernel).
   static PairForce eval(const ContactParams& p, double kH, double pull, const PairKinematics& k, double dt,
                         ContactHistory& h) {
-    const double sd = std::sqrt(k.d);
-    const double fin = NormalDamping::f_in(Hertz::elastic(kH, k.d, sd), p.eta_n, k.ddot);
-    h.dmax = k.d > h.dmax ? k.d : h.dmax;
-    const bool departing = p.branch == BranchRule::Velocity ? k.ddot < 0.0 : k.d < h.dmax;
-    const double fn = Adh::f_n(fin, pull, departing);
-    h.ds += k.vt * dt;
-    const double Ks = p.s * Hertz::secant(kH, sd);
-    const double fs = CoulombSpring::force(h.ds, k.vt, Ks, p.eta_s, CoulombSpring::cap(p.cap_mode, p.mu, fn, pull));
-    return {fn, fs};
+    const LawConstants c(p);
+    if (p.branch == BranchRule::Velocity)
+      return p.cap_mode == FrictionCap::Magnitude
+                 ? eval_t<BranchRule::Velocity, FrictionCap::Magnitude>(c, kH, pull, k, dt, h)
+                 : eval_t<BranchRule::Velocity, FrictionCap::Shifted>(c, kH, pull, k, dt, h);
+    return p.cap_mode == FrictionCap::Magnitude
+               ? eval_t<BranchRule::Unloading, FrictionCap::Magnitude>(c, kH, pull, k, dt, h)
+               : eval_t<BranchRule::Unloading, FrictionCap::Shifted>(c, kH, pull, k, dt, h);
   }
 };
 

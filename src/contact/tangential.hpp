@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "contact/lanes.hpp"
+
 namespace crumble {
 
 enum class FrictionCap : std::uint8_t {
@@ -13,18 +15,29 @@ enum class FrictionCap : std::uint8_t {
 };
 
 struct CoulombSpring {
-  // Returns f_s and updates ds in place.
-  static double force(double& ds, double vt, double Ks, double eta_s, double cap) {
-    const double fs = Ks * ds + eta_s * vt;
-    if (std::fabs(fs) <= cap) return fs;
-    const double fcap = std::copysign(cap, fs);
-    ds = Ks > 0.0 ? fcap / Ks : 0.0;
-    return fcap;
+  // Returns f_s and updates ds in place. T: double or V8d (contact/lanes.hpp). Selects,
+  // not branches: the division is evaluated even when nothing is capped (a branch on it
+  // mispredicts; at chi = 1 an eighth of the bench's contacts sit at the cap, at random).
+  template <class T>
+  static T force(T& ds, T vt, T Ks, double eta_s, T cap) {
+    const T fs = Ks * ds + eta_s * vt;
+    const auto capped = !(lane_abs(fs) <= cap);
+    const T fcap = lane_copysign(cap, fs);
+    ds = select(capped, select(Ks > 0.0, fcap / Ks, T(0.0)), ds);
+    return select(capped, fcap, fs);
+  }
+  template <FrictionCap C, class T>
+  static T cap_t(double mu, T fn, T pull) {
+    if constexpr (C == FrictionCap::Magnitude) {
+      return mu * lane_abs(fn);
+    } else {
+      const T f = fn + pull;
+      return mu * select(f > 0.0, f, T(0.0));
+    }
   }
   static double cap(FrictionCap mode, double mu, double fn, double pull) {
-    if (mode == FrictionCap::Magnitude) return mu * std::fabs(fn);
-    const double f = fn + pull;
-    return mu * (f > 0.0 ? f : 0.0);
+    return mode == FrictionCap::Magnitude ? cap_t<FrictionCap::Magnitude>(mu, fn, pull)
+                                          : cap_t<FrictionCap::Shifted>(mu, fn, pull);
   }
 };
 

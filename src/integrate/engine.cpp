@@ -9,6 +9,7 @@
 
 #include "contact/pair_kernel.hpp"
 #include "core/reduce.hpp"
+#include "integrate/kick.hpp"
 #include "io/binary_stream.hpp"
 
 namespace crumble {
@@ -31,7 +32,7 @@ void Engine::init() {
       has_rigid = true;
     }
   rebuild();
-  compute_forces();
+  compute_forces(false, false);
 }
 
 void Engine::wrap_positions() {
@@ -56,20 +57,8 @@ void Engine::rebuild() {
   if (set.kernel == KernelKind::Fast) cl_.build(p, box, cells_, set.skin, cp);
   x0_ = p.x;
   y0_ = p.y;
+  if (set.kernel == KernelKind::Fast) pack_particles(p, cl_);  // positions wrapped, powders re-sorted
   ++rebuilds;
-}
-
-bool Engine::needs_rebuild() const {
-  if (set.kernel == KernelKind::Reference) return false;
-  const std::size_t n = p.size();
-  const double lim = 0.25 * set.skin * set.skin;  // (skin/2)^2
-  int over = 0;
-#pragma omp parallel for schedule(static) reduction(| : over) if (n > parallel_min)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double dx = p.x[i] - x0_[i], dy = p.y[i] - y0_[i];
-    over |= (dx * dx + dy * dy > lim) ? 1 : 0;
-  }
-  return over != 0;
 }
 
 void Engine::wall_forces() {
@@ -93,12 +82,12 @@ void Engine::wall_forces() {
   }
 }
 
-void Engine::compute_forces() {
+void Engine::compute_forces(bool advance, bool packed_fresh) {
+  const double dt = advance ? set.dt : 0.0;  // dt = 0: history not advanced
   if (set.kernel == KernelKind::Fast) {
-    touching = pair_forces(p, box, cl_, cp, set.dt);
-    gather_forces(p, cl_);
+    touching = pair_forces_gather(p, box, cl_, cp, dt, true, nullptr, packed_fresh);
   } else {
-    touching = ref_.compute(p, box, cp, set.dt);
+    touching = ref_.compute(p, box, cp, dt);
   }
   wall_forces();
   rigid_sums();
@@ -116,10 +105,22 @@ void Engine::rigid_sums() {
 }
 
 void Engine::set_contact(const ContactParams& c) {
+  // dmax is tracked under the unloading rule only: switching to it starts each touching
+  // contact from its present overlap (or the larger value it still holds).
+  const bool start_dmax = cp.branch != BranchRule::Unloading && c.branch == BranchRule::Unloading;
   cp = c;
+  if (start_dmax && set.kernel == KernelKind::Fast) {
+    for (std::size_t k = 0; k < cl_.size(); ++k) {
+      const std::size_t a = cl_.i[k], b = cl_.j[k];
+      const double dx = p.x[b] + cl_.imx[k] * box.lx() - p.x[a], dy = p.y[b] + cl_.imy[k] * box.ly() - p.y[a];
+      const double d = p.radius[a] + p.radius[b] - std::sqrt(dx * dx + dy * dy);
+      if (d > 0.0) cl_.dmax[k] = std::max(cl_.dmax[k], d);
+    }
+  }
+  const double kh_material = Hertz::material(cp.hertz);
   for (std::size_t k = 0; k < cl_.size(); ++k) {
     const double ai = p.radius[cl_.i[k]], aj = p.radius[cl_.j[k]];
-    cl_.kh[k] = Hertz::k_H(cp.hertz, ai, aj);
+    cl_.kh[k] = Hertz::k_H(kh_material, ai, aj);
     cl_.pull[k] = cp.chi > 0.0 ? PaperAdhesion::pull(cl_.kh[k], PaperAdhesion::d0(cp.chi, ai, aj)) : 0.0;
   }
 }
@@ -254,23 +255,28 @@ void Engine::load(BinaryReader& r) {
   r.get_vec(cl_.jpairs);
 }
 
+namespace {
+template <bool Drift>
+int kick_all(const KickDrift& q, std::size_t n) {
+  if (n <= parallel_min) return kick_range<Drift>(q, 0, n);
+  constexpr std::size_t chunk = 1024;
+  const std::size_t nb = (n + chunk - 1) / chunk;
+  int over = 0;
+#pragma omp parallel for schedule(static) reduction(| : over)
+  for (std::size_t b = 0; b < nb; ++b) over |= kick_range<Drift>(q, b * chunk, std::min(n, (b + 1) * chunk));
+  return over;
+}
+}  // namespace
+
 void Engine::kick(double h) {
   const std::size_t n = p.size();
   const double vx_r = rigid.vx;
   if (has_rigid && rigid.free_y) rigid.vy += h * (rigid.fy - rigid.pressure * box.lx()) / rigid.mass;
   const double vy_r = has_rigid && rigid.free_y ? rigid.vy : 0.0;
-#pragma omp parallel for simd schedule(static) if (n > parallel_min)
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint8_t g = p.group[i];
-    const bool free = g == static_cast<std::uint8_t>(Group::Free);
-    const bool rig = g == static_cast<std::uint8_t>(Group::Rigid);
-    const double vx = p.vx[i] + h * p.fx[i] * p.inv_mass[i];
-    const double vy = p.vy[i] + h * p.fy[i] * p.inv_mass[i];
-    const double w = p.omega[i] + h * p.torque[i] * p.inv_inertia[i];
-    p.vx[i] = free ? vx : (rig ? vx_r : 0.0);
-    p.vy[i] = free ? vy : (rig ? vy_r : 0.0);
-    p.omega[i] = free ? w : 0.0;
-  }
+  const KickDrift q{h,       0.0,     vx_r,    vy_r,    0.0,     p.group.data(), p.fx.data(), p.fy.data(),
+                    p.torque.data(), p.inv_mass.data(), p.inv_inertia.data(), nullptr, nullptr, nullptr,
+                    p.vx.data(), p.vy.data(), p.omega.data(), nullptr, nullptr, nullptr};
+  kick_all<false>(q, n);
   for (auto& w : walls) {
     if (!w.movable) continue;
     const double outward = w.top ? 1.0 : -1.0;
@@ -295,14 +301,67 @@ void Engine::drift() {
     if (w.movable) w.y += dt * w.vy;
 }
 
+bool Engine::kick_drift(double h) {
+  const std::size_t n = p.size();
+  if (x0_.size() != n || y0_.size() != n) {  // no list built yet
+    kick(h);
+    drift();
+    return false;
+  }
+  const double dt = set.dt;
+  if (has_rigid && rigid.free_y) rigid.vy += h * (rigid.fy - rigid.pressure * box.lx()) / rigid.mass;
+  cl_.packed.resize(n);
+  const KickDrift q{h,
+                    dt,
+                    rigid.vx,
+                    has_rigid && rigid.free_y ? rigid.vy : 0.0,
+                    0.25 * set.skin * set.skin,  // (skin/2)^2
+                    p.group.data(),
+                    p.fx.data(),
+                    p.fy.data(),
+                    p.torque.data(),
+                    p.inv_mass.data(),
+                    p.inv_inertia.data(),
+                    x0_.data(),
+                    y0_.data(),
+                    p.radius.data(),
+                    p.vx.data(),
+                    p.vy.data(),
+                    p.omega.data(),
+                    p.x.data(),
+                    p.y.data(),
+                    cl_.packed.data()};
+  const int over = kick_all<true>(q, n);
+  for (auto& w : walls) {
+    if (!w.movable) continue;
+    const double outward = w.top ? 1.0 : -1.0;
+    w.vy += h * outward * (w.contact_force - w.pressure * box.lx()) / w.mass;
+    if (w.vmax > 0.0) w.vy = std::clamp(w.vy, -w.vmax, w.vmax);
+  }
+  if (has_rigid) {
+    rigid.x_disp += dt * rigid.vx;
+    if (rigid.free_y) rigid.y_disp += dt * rigid.vy;
+  }
+  for (auto& w : walls)
+    if (w.movable) w.y += dt * w.vy;
+  return set.kernel == KernelKind::Fast && over != 0;
+}
+
 void Engine::step() {
-  kick(0.5 * set.dt);
-  drift();
+  const double h = 0.5 * set.dt;
+  const bool rebuild_now = kick_drift(h);
   time += set.dt;
   ++step_count;
-  if (needs_rebuild()) rebuild();
-  compute_forces();
-  kick(0.5 * set.dt);
+  if (rebuild_now) rebuild();
+  if (set.kernel == KernelKind::Fast && walls.empty() && !has_rigid) {
+    // Nothing couples the powders' second half kick to a global sum: do it in the force
+    // pass, powder by powder (the same arithmetic as compute_forces() + kick(h)).
+    const HalfKick hk{h, rigid.vx, 0.0};
+    touching = pair_forces_gather(p, box, cl_, cp, set.dt, true, &hk, true);
+    return;
+  }
+  compute_forces(true, true);
+  kick(h);
 }
 
 Energies Engine::energies() const {

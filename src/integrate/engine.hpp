@@ -86,12 +86,18 @@ class Engine {
   void load(class BinaryReader& r);
 
  private:
-  void compute_forces();
+  // advance = false: the initial pass of init(), which leaves the tangential history
+  // where it is (no vt dt added). packed_fresh: cl_.packed holds the present state
+  // (written by kick_drift or rebuild).
+  void compute_forces(bool advance, bool packed_fresh);
   void rigid_sums();
   void wall_forces();
   void kick(double h);  // v += h F/m (free), rigid body vy += h F/M
   void drift();         // x += dt v
-  bool needs_rebuild() const;
+  // kick(h) then drift() in one pass over the powders; also writes cl_.packed, and
+  // returns whether a powder moved more than skin/2 since the last rebuild (fast
+  // kernel), i.e. whether the list must be rebuilt.
+  bool kick_drift(double h);
 
   CellList cells_;
   ContactList cl_;

@@ -47,6 +47,22 @@ void CellList::build(const Particles& p, const Box& box, double min_size) {
 int CellList::stencil(int c, bool periodic_y, int out[9]) const {
   const int cx = c % ncx, cy = c / ncx;
   int m = 0;
+  if (ncx >= 3 && (ncy >= 3 || !periodic_y)) {
+    // No cell can appear twice: the same cells, in the same order, without the search.
+    for (int dy = -1; dy <= 1; ++dy) {
+      int yy = cy + dy;
+      if (periodic_y) {
+        yy = yy < 0 ? yy + ncy : (yy >= ncy ? yy - ncy : yy);
+      } else if (yy < 0 || yy >= ncy) {
+        continue;
+      }
+      const int xl = cx == 0 ? ncx - 1 : cx - 1, xr = cx == ncx - 1 ? 0 : cx + 1;
+      out[m++] = yy * ncx + xl;
+      out[m++] = yy * ncx + cx;
+      out[m++] = yy * ncx + xr;
+    }
+    return m;
+  }
   for (int dy = -1; dy <= 1; ++dy) {
     int yy = cy + dy;
     if (periodic_y) {

@@ -23,10 +23,16 @@ bool skip_pair(std::uint8_t gi, std::uint8_t gj) {
 }  // namespace
 
 void ContactList::save_history(const Particles& p) {
-  saved_.clear();
-  for (std::size_t k = 0; k < size(); ++k)
-    if (ds[k] != 0.0 || dmax[k] != 0.0) saved_.push_back({pair_key(p.id[i[k]], p.id[j[k]]), ds[k], dmax[k]});
-  std::sort(saved_.begin(), saved_.end(), [](const Saved& a, const Saved& b) { return a.key < b.key; });
+  const std::size_t np = size();
+  saved_.resize(np);
+  saved_index_.resize(np);
+#pragma omp parallel for schedule(static) if (np > parallel_min)
+  for (std::size_t k = 0; k < np; ++k) {
+    const std::uint64_t key = pair_key(p.id[i[k]], p.id[j[k]]);
+    saved_[k] = {key, ds[k], dmax[k]};
+    saved_index_[k] = {key, static_cast<std::uint32_t>(k)};
+  }
+  std::sort(saved_index_.begin(), saved_index_.end(), [](const KeyAt& a, const KeyAt& b) { return a.key < b.key; });
   saved_valid_ = true;
 }
 
@@ -37,8 +43,25 @@ void ContactList::build(const Particles& p, const Box& box, const CellList& cell
   if (!saved_valid_) save_history(p);
   saved_valid_ = false;
   const auto& old = saved_;
+  const auto& index = saved_index_;
+  // The saved entry of key, or nullptr: first the few entries after the last one found
+  // (hint, per thread), else a binary search. Keys are unique, so the result does not
+  // depend on the way it was found.
+  auto find_saved = [&](std::uint64_t key, std::size_t& hint) -> const Saved* {
+    constexpr std::size_t window = 4;
+    for (std::size_t w = hint; w < hint + window && w < old.size(); ++w)
+      if (old[w].key == key) {
+        hint = w + 1;
+        return &old[w];
+      }
+    auto it = std::lower_bound(index.begin(), index.end(), key, [](const KeyAt& o, std::uint64_t v) { return o.key < v; });
+    if (it == index.end() || it->key != key) return nullptr;
+    hint = std::size_t{it->at} + 1;
+    return &old[it->at];
+  };
 
   const double lx = box.lx(), ly = box.ly();
+  const double kh_material = Hertz::material(cp.hertz);
   // Visits the candidate partners of particle a (index order > a), in a fixed order.
   auto visit = [&](std::uint32_t a, auto&& emit) {
     int st[9];
@@ -81,28 +104,30 @@ void ContactList::build(const Particles& p, const Box& box, const CellList& cell
   fy.assign(np, 0.0);
   fs.assign(np, 0.0);
   touching.assign(np, 0);
-#pragma omp parallel for schedule(static) if (n > parallel_min)
-  for (std::size_t a = 0; a < n; ++a) {
-    std::uint32_t k = istart[a];
-    visit(static_cast<std::uint32_t>(a), [&](std::uint32_t b, std::int8_t ix, std::int8_t iy) {
-      i[k] = static_cast<std::uint32_t>(a);
-      j[k] = b;
-      imx[k] = ix;
-      imy[k] = iy;
-      const double ai = p.radius[a], aj = p.radius[b];
-      kh[k] = Hertz::k_H(cp.hertz, ai, aj);
-      pull[k] = cp.chi > 0.0 ? PaperAdhesion::pull(kh[k], PaperAdhesion::d0(cp.chi, ai, aj)) : 0.0;
-      const std::uint64_t key = pair_key(p.id[a], p.id[b]);
-      auto it = std::lower_bound(old.begin(), old.end(), key, [](const Saved& o, std::uint64_t v) { return o.key < v; });
-      if (it != old.end() && it->key == key) {
-        ds[k] = it->ds;
-        dmax[k] = it->dmax;
-      } else {
-        ds[k] = 0.0;
-        dmax[k] = 0.0;
-      }
-      ++k;
-    });
+#pragma omp parallel if (n > parallel_min)
+  {
+    std::size_t hint = 0;
+#pragma omp for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+      std::uint32_t k = istart[a];
+      visit(static_cast<std::uint32_t>(a), [&](std::uint32_t b, std::int8_t ix, std::int8_t iy) {
+        i[k] = static_cast<std::uint32_t>(a);
+        j[k] = b;
+        imx[k] = ix;
+        imy[k] = iy;
+        const double ai = p.radius[a], aj = p.radius[b];
+        kh[k] = Hertz::k_H(kh_material, ai, aj);
+        pull[k] = cp.chi > 0.0 ? PaperAdhesion::pull(kh[k], PaperAdhesion::d0(cp.chi, ai, aj)) : 0.0;
+        if (const Saved* h = find_saved(pair_key(p.id[a], p.id[b]), hint)) {
+          ds[k] = h->ds;
+          dmax[k] = h->dmax;
+        } else {
+          ds[k] = 0.0;
+          dmax[k] = 0.0;
+        }
+        ++k;
+      });
+    }
   }
 
   // Transposed index: pairs by j, in increasing pair order (counting sort).

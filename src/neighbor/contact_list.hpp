@@ -12,6 +12,15 @@
 
 namespace crumble {
 
+// What the pair loop reads of a powder, in one 64-byte line: loaded whole for each side of
+// 8 pairs and transposed, instead of 12 gathers from the particle arrays.
+struct alignas(64) PackedParticle {
+  double x, y, vx, vy;
+  double wr;  // omega * radius
+  double r;   // radius
+  double pad0, pad1;
+};
+
 struct ContactList {
   // Pair arrays (structure of arrays), ordered by i.
   std::vector<std::uint32_t> i, j;
@@ -24,6 +33,11 @@ struct ContactList {
   // CSR: pairs with i == k are [istart[k], istart[k+1]); pairs with j == k are
   // jpairs[jstart[k] .. jstart[k+1]).
   std::vector<std::uint32_t> istart, jstart, jpairs;
+
+  // Scratch of the force pass, not state (not saved): the particles packed for the pair
+  // loop (see pack_particles), and one list per thread of the fused pass.
+  std::vector<PackedParticle> packed;
+  std::vector<std::vector<std::uint32_t>> deferred_scratch;
 
   std::size_t size() const { return i.size(); }
 
@@ -44,7 +58,15 @@ struct ContactList {
     std::uint64_t key;
     double ds, dmax;
   };
+  struct KeyAt {
+    std::uint64_t key;
+    std::uint32_t at;  // position in saved_
+  };
+  // The pairs at the last save_history, in their list order (so that a rebuild, which
+  // lists nearly the same pairs in nearly the same order, finds most of them a few
+  // entries after the previous one), and their keys sorted, for the others.
   std::vector<Saved> saved_;
+  std::vector<KeyAt> saved_index_;
   bool saved_valid_ = false;
 };
 
