@@ -13,9 +13,9 @@
 # steps and their relative difference. Both codes then integrate the same Hertz law with
 # the same masses, stiffnesses and friction; only the damping differs (constant eta in
 # crumble, eta scaled by sqrt(delta/delta0) in LAMMPS). Expected: total within ~1e-3
-# after the first contact period; ~1.5e-2 at step 50, because crumble's init() advances
-# the tangential history once (see docs/lammps_reference.md). A wrong Kn or mass shows
-# up as tens of percent.
+# after the first contact period (3.3e-6 at worst over 1000 steps since init() no longer
+# advances the tangential history; see docs/lammps_reference.md). A wrong Kn or mass
+# shows up as tens of percent.
 # Needs lmp (bench/compare_lammps.sh installs it) and build/release/crumble.
 set -euo pipefail
 
