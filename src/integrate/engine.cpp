@@ -24,13 +24,7 @@ void Engine::init() {
   if (box.periodic_y && box.ly() < 2.0 * cutoff)
     throw std::runtime_error(fmt::format("periodic box height {:.4g} m is below twice the interaction range {:.4g} m",
                                          box.ly(), cutoff));
-  rigid.mass = 0.0;
-  has_rigid = false;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.group_of(i) == Group::Rigid) {
-      rigid.mass += p.mass[i];
-      has_rigid = true;
-    }
+  sum_rigid_mass();
   rebuild();
   compute_forces(false, false);
 }
@@ -125,7 +119,7 @@ void Engine::set_contact(const ContactParams& c) {
   }
 }
 
-void Engine::refresh_groups() {
+void Engine::sum_rigid_mass() {
   rigid.mass = 0.0;
   has_rigid = false;
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -133,6 +127,10 @@ void Engine::refresh_groups() {
       rigid.mass += p.mass[i];
       has_rigid = true;
     }
+}
+
+void Engine::refresh_groups() {
+  sum_rigid_mass();
   rebuild();
   // Pairs inside a group were dropped; their forces cancel within the group.
   rigid_sums();

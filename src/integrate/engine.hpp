@@ -91,6 +91,7 @@ class Engine {
   // (written by kick_drift or rebuild).
   void compute_forces(bool advance, bool packed_fresh);
   void rigid_sums();
+  void sum_rigid_mass();  // rigid.mass and has_rigid from the groups
   void wall_forces();
   void kick(double h);  // v += h F/m (free), rigid body vy += h F/M
   void drift();         // x += dt v

@@ -2,6 +2,8 @@
 // thresholds; `crumble boxcount` prints one JSON object.
 #include <gtest/gtest.h>
 
+#include "support/shell.hpp"
+
 #include <sys/wait.h>
 
 #include <array>
@@ -13,25 +15,9 @@
 namespace fs = std::filesystem;
 
 namespace {
-struct Cmd {
-  int code;
-  std::string out;
-};
-Cmd sh(const std::string& args) {
-  Cmd r{-1, {}};
-  FILE* f = popen((std::string(CRUMBLE_BINARY) + " " + args + " 2>&1").c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (f && fgets(buf.data(), buf.size(), f)) r.out += buf.data();
-  const int st = pclose(f);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using crumble::test::Cmd;
+using crumble::test::slurp;
+Cmd sh(const std::string& args) { return crumble::test::crumble_cli(args); }
 long json_int(const std::string& text, const std::string& key) {
   const auto p = text.find("\"" + key + "\": ");
   if (p == std::string::npos) return -1;

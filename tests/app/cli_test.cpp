@@ -2,6 +2,8 @@
 // a clear error naming the key or line, and exit code 2.
 #include <gtest/gtest.h>
 
+#include "support/shell.hpp"
+
 #include <sys/wait.h>
 
 #include <array>
@@ -14,21 +16,8 @@
 namespace fs = std::filesystem;
 
 namespace {
-struct Result {
-  int code;
-  std::string out;  // stdout and stderr together
-};
-
-Result sh(const std::string& args) {
-  const std::string cmd = std::string(CRUMBLE_BINARY) + " " + args + " 2>&1";
-  Result r{-1, {}};
-  FILE* f = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (f && fgets(buf.data(), buf.size(), f)) r.out += buf.data();
-  const int st = pclose(f);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using crumble::test::Cmd;
+Cmd sh(const std::string& args) { return crumble::test::crumble_cli(args); }
 
 fs::path scratch(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("crumble_cli_" + name);

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "io/config.hpp"
+#include "support/shell.hpp"
 #include "io/log.hpp"
 #include "protocol/experiment.hpp"
 
@@ -84,12 +85,7 @@ Table read_csv(const fs::path& p) {
   return t;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using crumble::test::slurp;
 
 struct Run {
   ParamSet ps;
@@ -105,20 +101,8 @@ Run run_in_process(const std::string& name, const std::string& toml, const std::
   return r;
 }
 
-struct Cmd {
-  int code;
-  std::string out;
-};
-Cmd sh(const std::string& args) {
-  const std::string cmd = std::string(CRUMBLE_BINARY) + " " + args + " 2>&1";
-  Cmd r{-1, {}};
-  FILE* f = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (f && fgets(buf.data(), buf.size(), f)) r.out += buf.data();
-  const int st = pclose(f);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using crumble::test::Cmd;
+Cmd sh(const std::string& args) { return crumble::test::crumble_cli(args); }
 }  // namespace
 
 TEST(Experiment, StagesOnASmallSample) {

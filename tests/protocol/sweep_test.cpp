@@ -2,6 +2,8 @@
 // runs are kept; bad sweep files are refused with the key named.
 #include <gtest/gtest.h>
 
+#include "support/shell.hpp"
+
 #include <sys/wait.h>
 
 #include <array>
@@ -32,19 +34,8 @@ timeseries_every = 1000
 checkpoint_every = 0
 )";
 
-struct Cmd {
-  int code;
-  std::string out;
-};
-Cmd sh(const std::string& cmd) {
-  Cmd r{-1, {}};
-  FILE* f = popen((cmd + " 2>&1").c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (f && fgets(buf.data(), buf.size(), f)) r.out += buf.data();
-  const int st = pclose(f);
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
+using crumble::test::Cmd;
+Cmd sh(const std::string& cmd) { return crumble::test::shell(cmd); }
 
 fs::path setup(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("crumble_sweep_" + name);
