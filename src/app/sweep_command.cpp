@@ -156,7 +156,7 @@ int sweep_command(const std::string& file, const std::string& out, bool figures)
     }
   }
 #ifdef CRUMBLE_HAVE_MPI
-  if (size > 1 || std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE")) MPI_Finalize();
+  if (under_mpi) MPI_Finalize();
 #endif
   return rc;
 }

@@ -30,14 +30,6 @@ void Particles::add(double px, double py, double a, double pvx, double pvy, doub
   id.push_back(pid);
 }
 
-void Particles::set_density(double rho) {
-  for (std::size_t i = 0; i < size(); ++i) {
-    mass[i] = sphere_mass(rho, radius[i]);
-    inv_mass[i] = 1.0 / mass[i];
-    inv_inertia[i] = 1.0 / sphere_inertia(mass[i], radius[i]);
-  }
-}
-
 template <class T>
 static void apply_order(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& tmp) {
   tmp.resize(v.size());

@@ -20,8 +20,6 @@ struct Particles {
   void add(double x, double y, double a, double vx, double vy, double w, Group g, double rho, std::int64_t id);
   // Reorders all arrays: new slot k holds old slot order[k].
   void permute(const std::vector<std::uint32_t>& order);
-  // Recomputes mass and inertia from radius and density.
-  void set_density(double rho);
   Group group_of(std::size_t i) const { return static_cast<Group>(group[i]); }
 };
 

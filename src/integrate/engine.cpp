@@ -362,14 +362,17 @@ void Engine::step() {
   kick(h);
 }
 
-Energies Engine::energies() const {
-  const auto s = deterministic_sum<1>(p.size(), [&](std::size_t i, std::array<double, 1>& acc) {
+double Engine::kinetic_energy() const {
+  return deterministic_sum<1>(p.size(), [&](std::size_t i, std::array<double, 1>& acc) {
     if (p.group_of(i) != Group::Free) return;
     const double inertia = 1.0 / p.inv_inertia[i];
     acc[0] += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + 0.5 * inertia * p.omega[i] * p.omega[i];
-  });
+  })[0];
+}
+
+Energies Engine::energies() const {
   Energies e;
-  e.kinetic = s[0];
+  e.kinetic = kinetic_energy();
   // Elastic energy over listed pairs (fast) or all pairs (reference).
   double el = 0.0;
   auto pair_el = [&](std::size_t a, std::size_t b) {

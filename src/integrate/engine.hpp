@@ -60,6 +60,8 @@ class Engine {
   const ContactList& contacts() const { return cl_; }
   ContactList& contacts_mut() { return cl_; }
   Energies energies() const;
+  // Kinetic energy alone (no pass over the pairs) [J].
+  double kinetic_energy() const;
   // Total momentum of free powders [kg m/s].
   std::array<double, 2> momentum() const;
   // Wraps particle positions into the box (positions drift out between rebuilds).

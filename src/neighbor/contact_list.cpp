@@ -139,15 +139,4 @@ void ContactList::build(const Particles& p, const Box& box, const CellList& cell
   for (std::size_t k = 0; k < np; ++k) jpairs[fill[j[k]]++] = static_cast<std::uint32_t>(k);
 }
 
-bool ContactList::find_history(const Particles& p, std::int64_t a, std::int64_t b, ContactHistory& h) const {
-  for (std::size_t k = 0; k < size(); ++k) {
-    const auto ia = p.id[i[k]], ib = p.id[j[k]];
-    if ((ia == a && ib == b) || (ia == b && ib == a)) {
-      h = {ds[k], dmax[k]};
-      return true;
-    }
-  }
-  return false;
-}
-
 }  // namespace crumble

@@ -50,9 +50,6 @@ struct ContactList {
   // build() calls it itself when it was not called since the last build.
   void save_history(const Particles& p);
 
-  // Looks up the history of the pair of particle ids (a, b); false if absent.
-  bool find_history(const Particles& p, std::int64_t a, std::int64_t b, ContactHistory& h) const;
-
  private:
   struct Saved {
     std::uint64_t key;

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "analysis/run_analysis.hpp"
+#include "core/units.hpp"
 #include "io/binary_stream.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
@@ -123,12 +124,7 @@ Experiment::Experiment(const ParamSet& ps, std::string out_dir, Log& log) : Expe
     e_.box = smp.box;
     e_.cp = contact_params(ps);
     // Closed in y by two fixed walls at the grid edges until a stage replaces them.
-    FlatWall lo, hi;
-    lo.y = e_.box.ylo;
-    lo.top = false;
-    hi.y = e_.box.yhi;
-    hi.top = true;
-    e_.walls = {lo, hi};
+    e_.walls = closing_walls(e_.box.ylo, e_.box.yhi);
     dt_reason = choose_time_step(e_, ps);
     log_.info("sample: {} x {} powders, a0 = {:g} m, Delta = {:g}% (truncated at {:g} sigma), pitch {:.4g} m, seed {}",
               s.nx, s.ny, s.a0, s.delta, s.truncation, smp.pitch, s.seed);
@@ -237,19 +233,14 @@ void Experiment::begin_stage(const StageConfig& sc) {
   } else if (sc.type == "compress") {
     // Flat top wall under P_e; bottom wall fixed (Fig. 2 (1)).
     const auto& p = e_.p;
-    const double a0 = 0.5 * mean_diameter(p);
-    const double row_mass = static_cast<double>(ps_.integer("sample.nx")) * (4.0 / 3.0) * M_PI *
-                            ps_.real("material.rho") * a0 * a0 * a0;
-    FlatWall lo, hi;
-    lo.y = e_.box.ylo;
-    lo.top = false;
-    hi.y = e_.box.yhi;
-    hi.top = true;
+    const double row_mass = static_cast<double>(ps_.integer("sample.nx")) *
+                            sphere_mass(ps_.real("material.rho"), 0.5 * mean_diameter(p));
+    e_.walls = closing_walls(e_.box.ylo, e_.box.yhi);
+    FlatWall& hi = e_.walls.back();
     hi.movable = true;
     hi.mass = sc.real("wall_mass") * row_mass;
     hi.pressure = sc.real("pressure");
     hi.vmax = sc.real("wall_vmax");
-    e_.walls = {lo, hi};
     st_.stage_total = static_cast<std::int64_t>(std::llround(sc.real("max_time") / dt));
     log_.info("stage compress: P_e = {:g} N/m on a wall of {:.4g} kg (speed limit {:g} m/s); at rest when KE/powder < "
               "{:g} J and wall speed < {:g} m/s; at most {:g} s",
@@ -321,7 +312,7 @@ bool Experiment::stage_done(const StageConfig& sc, std::string& reason) {
   }
   if (sc.type == "compress") {
     if (k > 0 && k % sc.integer("check_every") == 0) {
-      const double ke = e_.energies().kinetic / static_cast<double>(e_.p.size());
+      const double ke = e_.kinetic_energy() / static_cast<double>(e_.p.size());
       const double vw = std::fabs(e_.walls.back().vy);
       if (ke < sc.real("rest_ke") && vw < sc.real("rest_wall_speed")) {
         reason = fmt::format("at rest: KE/powder {:.3g} J < {:g}, wall speed {:.3g} m/s < {:g}", ke, sc.real("rest_ke"),
@@ -374,7 +365,7 @@ void Experiment::timeseries_row(const StageConfig& sc) {
          "broken_contacts,coordination\n";
   const bool wall = !e_.walls.empty() && e_.walls.back().movable;
   const double normal = wall ? e_.walls.back().contact_force : e_.rigid.fy;
-  const auto ke = e_.energies().kinetic;
+  const auto ke = e_.kinetic_energy();
   f << fmt::format("{},{:.10g},{},{:.8g},{:.8g},{:.8g},{:.10g},{:.8g},{:.8g},{:.8g},{},{},{:.6g}\n", e_.step_count,
                    e_.time, sc.type, strain(), e_.rigid.x_disp - st_.x0, e_.rigid.y_disp,
                    wall ? e_.walls.back().y : NAN, -e_.rigid.fx, normal, ke, e_.touching,

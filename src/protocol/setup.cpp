@@ -51,15 +51,7 @@ std::string setup_file_case(Engine& e, const ParamSet& ps) {
   if (!(by[0] < by[1])) throw ConfigError("box.y: needs [lo, hi] with lo < hi for a particle-file case");
   e.box = Box{bx[0], bx[1], by[0], by[1], !ps.flag("box.y_walls")};
   e.walls.clear();
-  if (ps.flag("box.y_walls")) {
-    FlatWall lo;
-    lo.y = by[0];
-    lo.top = false;
-    FlatWall hi;
-    hi.y = by[1];
-    hi.top = true;
-    e.walls = {lo, hi};
-  }
+  if (ps.flag("box.y_walls")) e.walls = closing_walls(by[0], by[1]);
   for (std::size_t i = 0; i < e.p.size(); ++i) {
     if (e.p.y[i] < by[0] || e.p.y[i] > by[1])
       throw ConfigError(fmt::format("{}: particle {} at y = {} lies outside box.y [{}, {}]", path.string(), i, e.p.y[i],

@@ -2,6 +2,7 @@
 // A flat horizontal wall, frictionless, Hertz (R* = a) plus eta_n damping, no adhesion.
 // A movable wall has a mass and is pushed by a pressure (force = pressure * box width).
 #include <cstdint>
+#include <vector>
 
 namespace crumble {
 
@@ -16,5 +17,15 @@ struct FlatWall {
   double contact_force = 0.0;  // last force of the particles on the wall, + pushes it outward [N]
   std::uint32_t contacts = 0;  // last number of touching particles
 };
+
+// A box closed in y: a fixed bottom wall at ylo and a fixed top wall at yhi.
+inline std::vector<FlatWall> closing_walls(double ylo, double yhi) {
+  FlatWall lo, hi;
+  lo.y = ylo;
+  lo.top = false;
+  hi.y = yhi;
+  hi.top = true;
+  return {lo, hi};
+}
 
 }  // namespace crumble
