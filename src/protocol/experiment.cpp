@@ -12,7 +12,6 @@
 #include <fmt/format.h>
 
 #include "analysis/run_analysis.hpp"
-#include "core/units.hpp"
 #include "io/binary_stream.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
@@ -233,8 +232,9 @@ void Experiment::begin_stage(const StageConfig& sc) {
   } else if (sc.type == "compress") {
     // Flat top wall under P_e; bottom wall fixed (Fig. 2 (1)).
     const auto& p = e_.p;
-    const double row_mass = static_cast<double>(ps_.integer("sample.nx")) *
-                            sphere_mass(ps_.real("material.rho"), 0.5 * mean_diameter(p));
+    const double a0 = 0.5 * mean_diameter(p);
+    const double row_mass = static_cast<double>(ps_.integer("sample.nx")) * (4.0 / 3.0) * M_PI *
+                            ps_.real("material.rho") * a0 * a0 * a0;
     e_.walls = closing_walls(e_.box.ylo, e_.box.yhi);
     FlatWall& hi = e_.walls.back();
     hi.movable = true;
