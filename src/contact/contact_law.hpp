@@ -44,6 +44,20 @@ struct LawConstants {
   explicit LawConstants(const ContactParams& p) : eta_n(p.eta_n), eta_s(p.eta_s), s(p.s), mu(p.mu) {}
 };
 
+// Calls f.template operator()<B, C>() with the branch rule and cap of p fixed at compile time.
+template <class F>
+decltype(auto) dispatch_law(const ContactParams& p, F&& f) {
+  auto cap = [&]<BranchRule B>() -> decltype(auto) {
+    switch (p.cap_mode) {
+      case FrictionCap::Magnitude: return f.template operator()<B, FrictionCap::Magnitude>();
+      case FrictionCap::Repulsive: return f.template operator()<B, FrictionCap::Repulsive>();
+      default: return f.template operator()<B, FrictionCap::Shifted>();
+    }
+  };
+  return p.branch == BranchRule::Velocity ? cap.template operator()<BranchRule::Velocity>()
+                                          : cap.template operator()<BranchRule::Unloading>();
+}
+
 template <class Adh>
 struct ContactLaw {
   // The law with the branch rule and the friction cap fixed at compile time (what the
@@ -69,7 +83,7 @@ struct ContactLaw {
     fn = Adh::f_n(fin, pull, departing);
     ds = ds + vt * dt;
     const T Ks = p.s * Hertz::secant(kH, sd);
-    fs = CoulombSpring::force(ds, vt, Ks, p.eta_s, CoulombSpring::cap_t<C>(p.mu, fn, pull));
+    fs = CoulombSpring::force(ds, vt, Ks, p.eta_s, CoulombSpring::cap_t<C>(p.mu, fin, fn, pull));
   }
 
   template <BranchRule B, FrictionCap C>
@@ -84,13 +98,7 @@ struct ContactLaw {
   static PairForce eval(const ContactParams& p, double kH, double pull, const PairKinematics& k, double dt,
                         ContactHistory& h) {
     const LawConstants c(p);
-    if (p.branch == BranchRule::Velocity)
-      return p.cap_mode == FrictionCap::Magnitude
-                 ? eval_t<BranchRule::Velocity, FrictionCap::Magnitude>(c, kH, pull, k, dt, h)
-                 : eval_t<BranchRule::Velocity, FrictionCap::Shifted>(c, kH, pull, k, dt, h);
-    return p.cap_mode == FrictionCap::Magnitude
-               ? eval_t<BranchRule::Unloading, FrictionCap::Magnitude>(c, kH, pull, k, dt, h)
-               : eval_t<BranchRule::Unloading, FrictionCap::Shifted>(c, kH, pull, k, dt, h);
+    return dispatch_law(p, [&]<BranchRule B, FrictionCap C>() { return eval_t<B, C>(c, kH, pull, k, dt, h); });
   }
 };
 

@@ -316,11 +316,7 @@ using BlockFn = std::size_t (*)(const PairData&, LawConstants, std::size_t, std:
 
 template <class Adh>
 BlockFn pick_block(const ContactParams& cp) {
-  if (cp.branch == BranchRule::Velocity)
-    return cp.cap_mode == FrictionCap::Magnitude ? &pair_block<Adh, BranchRule::Velocity, FrictionCap::Magnitude>
-                                                 : &pair_block<Adh, BranchRule::Velocity, FrictionCap::Shifted>;
-  return cp.cap_mode == FrictionCap::Magnitude ? &pair_block<Adh, BranchRule::Unloading, FrictionCap::Magnitude>
-                                               : &pair_block<Adh, BranchRule::Unloading, FrictionCap::Shifted>;
+  return dispatch_law(cp, []<BranchRule B, FrictionCap C>() -> BlockFn { return &pair_block<Adh, B, C>; });
 }
 
 BlockFn pick_block(const ContactParams& cp) {

@@ -12,6 +12,7 @@ namespace crumble {
 enum class FrictionCap : std::uint8_t {
   Magnitude = 0,  // mu |f_n| (MODEL.md default)
   Shifted = 1,    // mu max(0, f_n + k_H d0^(3/2))
+  Repulsive = 2,  // mu f_in: the force of eqs. (1) and (3) before the adhesive shift (eq. 2 read literally)
 };
 
 struct CoulombSpring {
@@ -26,18 +27,24 @@ struct CoulombSpring {
     ds = select(capped, select(Ks > 0.0, fcap / Ks, T(0.0)), ds);
     return select(capped, fcap, fs);
   }
+  // fin: the clipped repulsive force of eqs. (1), (3); fn: after the adhesion; pull: k_H d0^1.5.
   template <FrictionCap C, class T>
-  static T cap_t(double mu, T fn, T pull) {
+  static T cap_t(double mu, T fin, T fn, T pull) {
     if constexpr (C == FrictionCap::Magnitude) {
       return mu * lane_abs(fn);
+    } else if constexpr (C == FrictionCap::Repulsive) {
+      return mu * fin;
     } else {
       const T f = fn + pull;
       return mu * select(f > 0.0, f, T(0.0));
     }
   }
-  static double cap(FrictionCap mode, double mu, double fn, double pull) {
-    return mode == FrictionCap::Magnitude ? cap_t<FrictionCap::Magnitude>(mu, fn, pull)
-                                          : cap_t<FrictionCap::Shifted>(mu, fn, pull);
+  static double cap(FrictionCap mode, double mu, double fin, double fn, double pull) {
+    switch (mode) {
+      case FrictionCap::Magnitude: return cap_t<FrictionCap::Magnitude>(mu, fin, fn, pull);
+      case FrictionCap::Repulsive: return cap_t<FrictionCap::Repulsive>(mu, fin, fn, pull);
+      default: return cap_t<FrictionCap::Shifted>(mu, fin, fn, pull);
+    }
   }
 };
 

@@ -41,6 +41,8 @@ std::vector<ParamSpec> make_table() {
       integer("sample.seed", "-", "1", 0, 9.0e18, "random seed (radii, jitter)"),
       real("sample.spacing", "-", "1.1", 1.0, 10.0, "grid pitch over the largest possible diameter (> 1: no contacts)",
            true),
+      choice("sample.lattice", "\"square\"", {"square", "hex"},
+             "initial grid: square, or hexagonal (odd rows shifted half a pitch); no contacts either way"),
       real("sample.jitter", "-", "0.02", 0.0, 0.45, "random x,y offset, fraction of the pitch (breaks straight columns)"),
       real("boundary.layer", "-", "2.0", 0.0, 100.0, "black/gray layer thickness in mean diameters", true),
       // box
@@ -57,8 +59,8 @@ std::vector<ParamSpec> make_table() {
       real("contact.eta_n", "kg/s", "8.0e-5", 0.0, inf, "normal viscosity, eq. (1) (Table 1)"),
       real("contact.eta_s", "kg/s", "5.0e-5", 0.0, inf, "tangential viscosity, eq. (2) (Table 1)"),
       real("contact.s", "-", "0.41", 0.0, 10.0, "K_s / K_n, eq. (2)"),
-      choice("contact.friction_cap", "\"magnitude\"", {"magnitude", "shifted"},
-             "Coulomb cap: mu |f_n| or mu (f_n + k_H d0^1.5)"),
+      choice("contact.friction_cap", "\"magnitude\"", {"magnitude", "shifted", "repulsive"},
+             "Coulomb cap, eq. (2): mu |f_n|, mu (f_n + k_H d0^1.5), or mu f_in (force of eqs. 1, 3 before adhesion)"),
       choice("contact.branch", "\"velocity\"", {"velocity", "unloading"},
              "departure branch: dd/dt < 0, or overlap below its maximum"),
       // time step
@@ -84,14 +86,25 @@ std::vector<ParamSpec> make_table() {
       integer("analysis.map_width", "px", "1600", 100, 20000, "crack map PNG width"),
       // stages: a free flight of given duration
       real("stage.free.duration", "s", "", 0.0, inf, "duration of the free stage", true),
-      // stage 1: compression by a flat top wall under pressure P_e (Fig. 2 (1))
+      // stage 1: compression under P_e (Fig. 2 (1)), by a piston wall or homogeneously
+      choice("stage.compress.mode", "\"piston\"", {"piston", "affine"},
+             "piston: a flat top wall pushed by P_e; affine: height shrinks, every y remapped, rate driven to P_e"),
       real("stage.compress.pressure", "N/m", "25.0", 0.0, 1e6, "P_e, wall force per unit width (Table 2)", true),
-      real("stage.compress.wall_mass", "-", "1.0", 0.0, 1e6, "wall mass in units of one grid row of mean powders", true),
-      real("stage.compress.wall_vmax", "m/s", "0.5", 0.0, 1e3, "speed limit of the wall (sets impact speeds)", true),
-      real("stage.compress.rest_ke", "J", "1.0e-12", 0.0, 1.0, "at rest: kinetic energy per powder below this", true),
+      real("stage.compress.wall_mass", "-", "1.0", 0.0, 1e6, "piston: wall mass in units of one grid row of mean powders", true),
+      real("stage.compress.wall_vmax", "m/s", "0.5", 0.0, 1e3, "piston: speed limit of the wall (sets impact speeds)", true),
+      real("stage.compress.affine_speed", "m/s", "0.1", 0.0, 1e3, "affine: top speed limit once powders touch (rate = speed / H x pressure error)", true),
+      real("stage.compress.rate_max", "1/s", "100.0", 0.0, 1e6, "affine: compression rate while no powders touch", true),
+      flag("stage.compress.friction", "true", "friction (material.mu) on during this stage"),
+      choice("stage.compress.rest_criterion", "\"motion\"", {"motion", "energy"},
+             "at rest: powders and wall stop moving over a check window, or kinetic energy below rest_ke"),
+      real("stage.compress.rest_window", "s", "1.0e-3", 0.0, 1e3, "motion: positions averaged over windows this long (sampled every check_every steps)", true),
+      real("stage.compress.rest_speed", "m/s", "1.0e-4", 0.0, 1e3, "motion: a powder moves if its window-mean position moved faster than this", true),
+      real("stage.compress.rest_movers", "-", "1.0e-3", 0.0, 1.0, "motion: at rest when at most this fraction of the powders moves"),
+      real("stage.compress.rest_ke", "J", "1.0e-12", 0.0, 1.0, "energy: kinetic energy per powder below this", true),
       real("stage.compress.rest_wall_speed", "m/s", "1.0e-3", 0.0, 1e3, "at rest: wall speed below this", true),
-      real("stage.compress.max_time", "s", "0.02", 0.0, 1e6, "stop compression after this time even if not at rest", true),
-      integer("stage.compress.check_every", "steps", "1000", 1, 1e9, "rest criteria checked every N steps"),
+      {"stage.compress.max_time", ParamKind::RealOrAuto, "s", "\"auto\"", 0.0, 1e6, {},
+       "safety limit on the stage's time; auto: 2 H0 / (wall_vmax or affine_speed)", true},
+      integer("stage.compress.check_every", "steps", "1000", 1, 1e9, "rest criteria checked every N steps (the motion window)"),
       flag("stage.compress.adhesion", "true", "adhesion on during this stage"),
       // stage 3: relaxation by oscillating shear under P_0 (Fig. 2 (2))
       real("stage.relax.velocity", "m/s", "0.16", 0.0, 1e3, "V_e, gray speed (Table 2)", true),
@@ -147,6 +160,10 @@ double StageConfig::real(const std::string& k) const { return get_as<double>(val
 std::int64_t StageConfig::integer(const std::string& k) const { return get_as<std::int64_t>(values, k, "an integer"); }
 bool StageConfig::flag(const std::string& k) const { return get_as<bool>(values, k, "a boolean"); }
 std::string StageConfig::text(const std::string& k) const { return get_as<std::string>(values, k, "a string"); }
+bool StageConfig::is_auto(const std::string& k) const {
+  const auto it = values.find(k);
+  return it != values.end() && std::holds_alternative<std::string>(it->second);
+}
 
 double ParamSet::real(const std::string& k) const { return get_as<double>(values, k, "a number"); }
 std::int64_t ParamSet::integer(const std::string& k) const { return get_as<std::int64_t>(values, k, "an integer"); }

@@ -47,6 +47,7 @@ struct StageConfig {
   std::int64_t integer(const std::string& k) const;
   bool flag(const std::string& k) const;
   std::string text(const std::string& k) const;
+  bool is_auto(const std::string& k) const;
 };
 
 struct ParamSet {

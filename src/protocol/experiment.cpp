@@ -29,10 +29,6 @@ namespace fs = std::filesystem;
 namespace {
 constexpr std::uint64_t checkpoint_magic = 0x31504b43424d5243ULL;  // "CRMBCKP1"
 
-double mean_diameter(const Particles& p) {
-  return 2.0 * std::accumulate(p.radius.begin(), p.radius.end(), 0.0) / static_cast<double>(p.size());
-}
-
 // Keeps the header and rows whose first field (a step) is <= step: output written after
 // the checkpoint we resume from is dropped, so resumed files equal uninterrupted ones.
 void truncate_rows_after(const std::string& path, std::int64_t step) {
@@ -57,10 +53,6 @@ void put_state(BinaryWriter& w, const ExperimentState& s) {
   w.put(s.layers);
   w.put(s.height);
   w.put(s.x0);
-  w.put(s.peak);
-  w.put(s.win_sum);
-  w.put(s.win_n);
-  w.put(s.below_since);
   w.put_vec(s.initial);
   w.put(s.free_area);
   w.put(s.coordination);
@@ -84,10 +76,6 @@ void get_state(BinaryReader& r, ExperimentState& s) {
   s.layers = r.get<bool>();
   s.height = r.get<double>();
   s.x0 = r.get<double>();
-  s.peak = r.get<double>();
-  s.win_sum = r.get<double>();
-  s.win_n = r.get<std::int64_t>();
-  s.below_since = r.get<double>();
   r.get_vec(s.initial);
   s.free_area = r.get<double>();
   s.coordination = r.get<double>();
@@ -117,6 +105,7 @@ Experiment::Experiment(const ParamSet& ps, std::string out_dir, Log& log) : Expe
     s.seed = static_cast<std::uint64_t>(ps.integer("sample.seed"));
     s.spacing = ps.real("sample.spacing");
     s.jitter = ps.real("sample.jitter");
+    s.hex = ps.text("sample.lattice") == "hex";
     s.rho = ps.real("material.rho");
     Sample smp = make_sample(s);
     e_.p = std::move(smp.p);
@@ -125,8 +114,9 @@ Experiment::Experiment(const ParamSet& ps, std::string out_dir, Log& log) : Expe
     // Closed in y by two fixed walls at the grid edges until a stage replaces them.
     e_.walls = closing_walls(e_.box.ylo, e_.box.yhi);
     dt_reason = choose_time_step(e_, ps);
-    log_.info("sample: {} x {} powders, a0 = {:g} m, Delta = {:g}% (truncated at {:g} sigma), pitch {:.4g} m, seed {}",
-              s.nx, s.ny, s.a0, s.delta, s.truncation, smp.pitch, s.seed);
+    log_.info("sample: {} x {} powders on a {} grid, a0 = {:g} m, Delta = {:g}% (truncated at {:g} sigma), pitch {:.4g} "
+              "m, seed {}",
+              s.nx, s.ny, s.hex ? "hexagonal" : "square", s.a0, s.delta, s.truncation, smp.pitch, s.seed);
   } else {
     dt_reason = setup_file_case(e_, ps);
   }
@@ -149,6 +139,10 @@ Experiment Experiment::load(const ParamSet& ps, std::string out_dir, const std::
   if (r.get<std::uint64_t>() != checkpoint_magic) throw std::runtime_error(name + ": not a crumble checkpoint");
   x.e_.load(r);
   get_state(r, x.st_);
+  if (x.st_.begun) {
+    x.stage_ = make_stage(ps.stages.at(static_cast<std::size_t>(x.st_.stage)).type);
+    x.stage_->load(r);
+  }
   const auto npvd = r.get<std::uint64_t>();
   for (std::uint64_t k = 0; k < npvd; ++k) {
     const double t = r.get<double>();
@@ -164,6 +158,7 @@ void Experiment::write_checkpoint(const std::string& name) {
   w.put(checkpoint_magic);
   e_.save(w);
   put_state(w, st_);
+  if (st_.begun) stage_->save(w);
   w.put<std::uint64_t>(pvd_.size());
   for (const auto& [t, f] : pvd_) {
     w.put(t);
@@ -175,49 +170,8 @@ void Experiment::write_checkpoint(const std::string& name) {
 ContactParams Experiment::stage_contact(const StageConfig& sc) const {
   ContactParams c = contact_params(ps_);
   if (sc.values.count("adhesion") && !sc.flag("adhesion")) c.chi = 0.0;
+  if (sc.values.count("friction") && !sc.flag("friction")) c.mu = 0.0;
   return c;
-}
-
-double Experiment::sample_height() const {
-  const auto& p = e_.p;
-  double lo = 1e300, hi = -1e300;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    lo = std::min(lo, p.y[i] - p.radius[i]);
-    hi = std::max(hi, p.y[i] + p.radius[i]);
-  }
-  return hi - lo;
-}
-
-double Experiment::strain() const { return st_.height > 0 ? (e_.rigid.x_disp - st_.x0) / st_.height : 0.0; }
-
-void Experiment::pick_layers() {
-  // Black: centres within `layer` mean diameters of the lowest centre; gray: of the highest.
-  auto& p = e_.p;
-  const double t = ps_.real("boundary.layer") * mean_diameter(p);
-  const auto [mn, mx] = std::minmax_element(p.y.begin(), p.y.end());
-  const double ylo = *mn, yhi = *mx;
-  std::size_t nb = 0, ng = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.y[i] < ylo + t) {
-      p.group[i] = static_cast<std::uint8_t>(Group::Fixed);
-      ++nb;
-    } else if (p.y[i] > yhi - t) {
-      p.group[i] = static_cast<std::uint8_t>(Group::Rigid);
-      ++ng;
-    } else {
-      continue;
-    }
-    p.vx[i] = p.vy[i] = p.omega[i] = 0.0;
-  }
-  if (ng == 0 || nb == 0 || nb + ng >= p.size())
-    throw std::runtime_error(fmt::format("layer pick left {} black, {} gray, {} free powders: boundary.layer too large "
-                                         "for the sample", nb, ng, p.size() - nb - ng));
-  e_.walls.clear();
-  e_.rigid = RigidLayer{};
-  e_.refresh_groups();
-  st_.layers = true;
-  log_.info("layers: {} black (fixed), {} gray (rigid, mass {:.4g} kg), {} free; thickness {:.4g} m", nb, ng,
-            e_.rigid.mass, p.size() - nb - ng, t);
 }
 
 void Experiment::begin_stage(const StageConfig& sc) {
@@ -225,118 +179,9 @@ void Experiment::begin_stage(const StageConfig& sc) {
   st_.stage_total = 0;
   st_.stage_wall = 0.0;
   e_.set_contact(stage_contact(sc));
-  const double dt = e_.set.dt;
-  if (sc.type == "free") {
-    st_.stage_total = static_cast<std::int64_t>(std::llround(sc.real("duration") / dt));
-    log_.info("stage free: {:.6g} s = {} steps of {:.6g} s", sc.real("duration"), st_.stage_total, dt);
-  } else if (sc.type == "compress") {
-    // Flat top wall under P_e; bottom wall fixed (Fig. 2 (1)).
-    const auto& p = e_.p;
-    const double a0 = 0.5 * mean_diameter(p);
-    const double row_mass = static_cast<double>(ps_.integer("sample.nx")) * (4.0 / 3.0) * M_PI *
-                            ps_.real("material.rho") * a0 * a0 * a0;
-    e_.walls = closing_walls(e_.box.ylo, e_.box.yhi);
-    FlatWall& hi = e_.walls.back();
-    hi.movable = true;
-    hi.mass = sc.real("wall_mass") * row_mass;
-    hi.pressure = sc.real("pressure");
-    hi.vmax = sc.real("wall_vmax");
-    st_.stage_total = static_cast<std::int64_t>(std::llround(sc.real("max_time") / dt));
-    log_.info("stage compress: P_e = {:g} N/m on a wall of {:.4g} kg (speed limit {:g} m/s); at rest when KE/powder < "
-              "{:g} J and wall speed < {:g} m/s; at most {:g} s",
-              hi.pressure, hi.mass, hi.vmax, sc.real("rest_ke"), sc.real("rest_wall_speed"), sc.real("max_time"));
-  } else if (sc.type == "relax" || sc.type == "fracture") {
-    if (!st_.layers) pick_layers();
-    st_.height = sample_height();
-    st_.x0 = e_.rigid.x_disp;
-    e_.rigid.pressure = sc.real("pressure");
-    e_.rigid.free_y = true;
-    const double V = sc.real("velocity");
-    if (sc.type == "relax") {
-      const double A = sc.real("gamma0") * st_.height;
-      st_.stage_total = static_cast<std::int64_t>(std::llround(sc.real("cycles") * 4.0 * A / (V * dt)));
-      log_.info("stage relax: triangle wave at V_e = {:g} m/s to strain +-{:g} (+-{:.4g} m of H = {:.4g} m), {:g} cycles "
-                "= {} steps, P_0 = {:g} N/m",
-                V, sc.real("gamma0"), A, st_.height, sc.real("cycles"), st_.stage_total, sc.real("pressure"));
-    } else {
-      st_.initial = e_.touching_pairs();
-      st_.peak = st_.win_sum = 0.0;
-      st_.win_n = 0;
-      st_.below_since = -1.0;
-      st_.stage_total =
-          static_cast<std::int64_t>(std::llround(sc.real("max_strain") * st_.height / (V * dt)));
-      log_.info("stage fracture: V_e = {:g} m/s, P_1 = {:g} N/m, H = {:.4g} m, {} initial contacts; fractured when the "
-                "shear force stays below {:g} of its peak over strain {:g}, or at strain {:g}",
-                V, sc.real("pressure"), st_.height, st_.initial.size(), sc.real("drop_fraction"),
-                sc.real("hold_strain"), sc.real("max_strain"));
-    }
-  }
-}
-
-void Experiment::before_step(const StageConfig& sc) {
-  if (sc.type == "relax") {
-    // Triangle wave in displacement: +V to +A, -V to -A, +V back to 0, per cycle.
-    const double V = sc.real("velocity");
-    const double A = sc.real("gamma0") * st_.height;
-    const double s = std::fmod(static_cast<double>(st_.stage_step) * V * e_.set.dt, 4.0 * A);
-    e_.rigid.vx = (s < A || s >= 3.0 * A) ? V : -V;
-  } else if (sc.type == "fracture") {
-    e_.rigid.vx = sc.real("velocity");
-  }
-}
-
-void Experiment::after_step(const StageConfig& sc) {
-  if (sc.type != "fracture") return;
-  // The sample resists the gray layer's motion: shear force = -f_x on gray.
-  st_.win_sum += -e_.rigid.fx;
-  if (++st_.win_n < sc.integer("window")) return;
-  const double mean = st_.win_sum / static_cast<double>(st_.win_n);
-  st_.win_sum = 0.0;
-  st_.win_n = 0;
-  st_.peak = std::max(st_.peak, mean);
-  if (st_.peak > 0 && mean < sc.real("drop_fraction") * st_.peak) {
-    if (st_.below_since < 0) st_.below_since = strain();
-  } else {
-    st_.below_since = -1.0;
-  }
-}
-
-bool Experiment::stage_done(const StageConfig& sc, std::string& reason) {
-  const auto k = st_.stage_step;
-  if (sc.type == "free" || sc.type == "relax") {
-    if (k >= st_.stage_total) {
-      reason = sc.type == "free" ? "duration reached" : fmt::format("{:g} cycles done", sc.real("cycles"));
-      return true;
-    }
-    return false;
-  }
-  if (sc.type == "compress") {
-    if (k > 0 && k % sc.integer("check_every") == 0) {
-      const double ke = e_.kinetic_energy() / static_cast<double>(e_.p.size());
-      const double vw = std::fabs(e_.walls.back().vy);
-      if (ke < sc.real("rest_ke") && vw < sc.real("rest_wall_speed")) {
-        reason = fmt::format("at rest: KE/powder {:.3g} J < {:g}, wall speed {:.3g} m/s < {:g}", ke, sc.real("rest_ke"),
-                             vw, sc.real("rest_wall_speed"));
-        return true;
-      }
-    }
-    if (k >= st_.stage_total) {
-      reason = fmt::format("time limit {:g} s reached before rest", sc.real("max_time"));
-      return true;
-    }
-    return false;
-  }
-  // fracture
-  if (st_.below_since >= 0 && strain() - st_.below_since >= sc.real("hold_strain")) {
-    reason = fmt::format("fractured: shear force below {:g} of its peak {:.4g} N since strain {:.4g}",
-                         sc.real("drop_fraction"), st_.peak, st_.below_since);
-    return true;
-  }
-  if (k >= st_.stage_total) {
-    reason = fmt::format("strain limit {:g} reached (peak shear force {:.4g} N)", sc.real("max_strain"), st_.peak);
-    return true;
-  }
-  return false;
+  stage_ = make_stage(sc.type);
+  auto x = context();
+  stage_->begin(x, sc);
 }
 
 std::int64_t Experiment::broken_now(std::vector<std::uint32_t>* per_slot) const {
@@ -367,9 +212,9 @@ void Experiment::timeseries_row(const StageConfig& sc) {
   const double normal = wall ? e_.walls.back().contact_force : e_.rigid.fy;
   const auto ke = e_.kinetic_energy();
   f << fmt::format("{},{:.10g},{},{:.8g},{:.8g},{:.8g},{:.10g},{:.8g},{:.8g},{:.8g},{},{},{:.6g}\n", e_.step_count,
-                   e_.time, sc.type, strain(), e_.rigid.x_disp - st_.x0, e_.rigid.y_disp,
+                   e_.time, sc.type, context().strain(), e_.rigid.x_disp - st_.x0, e_.rigid.y_disp,
                    wall ? e_.walls.back().y : NAN, -e_.rigid.fx, normal, ke, e_.touching,
-                   sc.type == "fracture" ? broken_now(nullptr) : 0,
+                   stage_ && stage_->analyze_at_end() ? broken_now(nullptr) : 0,
                    2.0 * static_cast<double>(e_.touching) / static_cast<double>(e_.p.size()));
 }
 
@@ -394,16 +239,9 @@ void Experiment::end_stage(const StageConfig& sc, const std::string& reason) {
   log_.info("stage {} ended: {} after {} steps ({:.6g} s simulated, {:.1f} s wall)", r.type, reason, r.steps,
             r.sim_time, r.wall_seconds);
   st_.done.push_back(r);
-  if (sc.type == "relax") {
-    // S_f (eq. 4) over the whole sample: V = width x height of the packing.
-    double area = 0.0;
-    for (const double a : e_.p.radius) area += M_PI * a * a;
-    const double V = e_.box.lx() * sample_height();
-    st_.free_area = (V - area) / V;
-    st_.coordination = 2.0 * static_cast<double>(e_.touching) / static_cast<double>(e_.p.size());
-    log_.info("after relaxation: S_f = {:.5f}, mean coordination {:.3f}", st_.free_area, st_.coordination);
-  }
-  if (sc.type == "fracture") analyze_and_record();
+  auto x = context();
+  stage_->end(x, sc);
+  if (stage_->analyze_at_end()) analyze_and_record();
   write_snapshot("end_" + sc.type);
 }
 
@@ -465,7 +303,7 @@ void Experiment::write_summary(double wall_total) {
   std::ofstream(fs::path(out_) / "summary.json") << j.text(2) << "\n";
 }
 
-int Experiment::run() {
+int Experiment::run(std::int64_t max_steps) {
   const auto t_start = std::chrono::steady_clock::now();
   auto wall_now = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count(); };
   const std::int64_t ts_every = ps_.integer("output.timeseries_every");
@@ -483,23 +321,33 @@ int Experiment::run() {
   }
   log_.info("{}", dt_reason);
   log_.info("{} powders, {} thread(s), skin {:.3g} m", e_.p.size(), omp_get_max_threads(), e_.set.skin);
+  std::int64_t taken = 0;  // steps in this call
 
   for (; st_.stage < static_cast<std::int32_t>(ps_.stages.size()); ++st_.stage) {
     const StageConfig& sc = ps_.stages[st_.stage];
     if (!st_.begun) {
       begin_stage(sc);
       st_.begun = true;
-      if (sc.type != "free") timeseries_row(sc);
+      if (stage_->writes_timeseries()) timeseries_row(sc);
     }
+    auto x = context();
     Progress prog(fmt::format("{}/{} {}", st_.stage + 1, ps_.stages.size(), sc.type), st_.stage_total,
                   ps_.integer("output.progress_every"));
     auto t_stage = std::chrono::steady_clock::now();
     std::string reason;
-    while (!stage_done(sc, reason)) {
-      before_step(sc);
+    while (true) {
+      // The step budget is checked before done(), which may keep state (the rest check).
+      if (max_steps >= 0 && taken >= max_steps) {
+        st_.stage_wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_stage).count();
+        st_.wall_before += wall_now();
+        return 0;
+      }
+      if (stage_->done(x, sc, reason)) break;
+      ++taken;
+      stage_->before_step(x, sc);
       e_.step();
       ++st_.stage_step;
-      after_step(sc);
+      stage_->after_step(x, sc);
       const auto n = e_.step_count;
       if (n % check_every == 0) {
         const auto fault = e_.check(max_ov);
@@ -523,14 +371,13 @@ int Experiment::run() {
         write_checkpoint("checkpoint.bin");
         st_.wall_before = keep;
       }
-      prog.update(st_.stage_step, sc.type == "compress" ? fmt::format("wall v {:.3g} m/s", e_.walls.back().vy)
-                                  : sc.type == "free"   ? std::string()
-                                                        : fmt::format("strain {:.4f}", strain()));
+      prog.update(st_.stage_step, stage_->progress(x));
     }
     st_.stage_wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_stage).count();
     prog.finish(reason);
     end_stage(sc, reason);
     st_.begun = false;
+    stage_.reset();
     // Stage-end checkpoint: the next stage starts from here.
     const double keep = st_.wall_before;
     st_.wall_before = keep + wall_now();

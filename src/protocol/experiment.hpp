@@ -9,39 +9,9 @@
 #include "core/parameters.hpp"
 #include "integrate/engine.hpp"
 #include "io/log.hpp"
+#include "protocol/stage.hpp"
 
 namespace crumble {
-
-using IdPair = std::pair<std::int64_t, std::int64_t>;
-
-struct StageRecord {
-  std::string type;
-  std::int64_t steps = 0;
-  double sim_time = 0.0;
-  double wall_seconds = 0.0;
-  std::string end_reason;
-};
-
-// Everything besides the engine that a resumed run needs to continue exactly.
-struct ExperimentState {
-  std::int32_t stage = 0;          // index into ParamSet::stages
-  bool begun = false;              // current stage's begin() done
-  std::int64_t stage_step = 0;     // steps done in the current stage
-  std::int64_t stage_total = 0;    // planned steps (0: open-ended)
-  double stage_wall = 0.0;         // wall seconds spent in the current stage so far
-  bool layers = false;             // black/gray picked
-  double height = 0.0;             // sample height H at the start of the stage [m]
-  double x0 = 0.0;                 // gray displacement at the start of the stage [m]
-  // fracture bookkeeping
-  double peak = 0.0, win_sum = 0.0;
-  std::int64_t win_n = 0;
-  double below_since = -1.0;       // strain at which the shear force fell below the drop level
-  std::vector<IdPair> initial;     // contacts at the start of fracture
-  double free_area = -1.0;         // S_f after relaxation (eq. 4), -1 until known
-  double coordination = -1.0;      // mean coordination after relaxation
-  double wall_before = 0.0;        // wall seconds of earlier sessions of this run
-  std::vector<StageRecord> done;
-};
 
 class Experiment {
  public:
@@ -54,8 +24,12 @@ class Experiment {
   // Recomputes the crack analysis with the current analysis.* parameters and rewrites
   // summary.json and crack_map.png (for `crumble analyze`).
   void reanalyze();
-  // Runs all remaining stages. Returns 0, or 1 after a blow-up (message logged).
-  int run();
+  // Runs the remaining stages, or at most max_steps steps of them (>= 0), after which a
+  // later call goes on exactly where this one stopped. Returns 0, or 1 after a blow-up
+  // (message logged).
+  int run(std::int64_t max_steps = -1);
+  // All stages done.
+  bool finished() const { return st_.stage >= static_cast<std::int32_t>(ps_.stages.size()); }
 
   Engine& engine() { return e_; }
   const ExperimentState& state() const { return st_; }
@@ -64,14 +38,9 @@ class Experiment {
  private:
   Experiment(const ParamSet& ps, std::string out_dir, Log& log, bool);
   void begin_stage(const StageConfig& sc);
-  bool stage_done(const StageConfig& sc, std::string& reason);
-  void before_step(const StageConfig& sc);
-  void after_step(const StageConfig& sc);
   void end_stage(const StageConfig& sc, const std::string& reason);
-  void pick_layers();
   ContactParams stage_contact(const StageConfig& sc) const;
-  double strain() const;
-  double sample_height() const;
+  StageContext context() { return StageContext{e_, st_, ps_, log_}; }
   std::int64_t broken_now(std::vector<std::uint32_t>* per_slot) const;
 
   void write_checkpoint(const std::string& name);
@@ -85,6 +54,7 @@ class Experiment {
   Log& log_;
   Engine e_;
   ExperimentState st_;
+  std::unique_ptr<Stage> stage_;  // the current stage, while one runs
   std::vector<std::pair<double, std::string>> pvd_;  // (time, file) of snapshots
   std::vector<std::pair<std::string, std::string>> analysis_items_;
 };

@@ -1,5 +1,6 @@
 #include "protocol/sample.hpp"
 
+#include <cmath>
 #include <random>
 #include <stdexcept>
 
@@ -13,6 +14,7 @@ Sample make_sample(const SampleSpec& s) {
     throw std::invalid_argument("sample: a0 - truncation * sigma must stay positive");
   Sample out;
   out.pitch = s.spacing * 2.0 * amax;
+  const double row = s.hex ? 0.5 * std::sqrt(3.0) * out.pitch : out.pitch;  // nearest neighbours stay one pitch apart
   // The gap left at the largest radius bounds the jitter so that no two powders touch.
   const double jmax = 0.5 * (out.pitch - 2.0 * amax);
   const double j = std::min(s.jitter * out.pitch, 0.999 * jmax);
@@ -26,11 +28,12 @@ Sample make_sample(const SampleSpec& s) {
         do a = g(rng);
         while (std::fabs(a - s.a0) > s.truncation * sigma);
       }
-      const double x = (c + 0.5) * out.pitch + j * u(rng);
-      const double y = (r + 0.5) * out.pitch + j * u(rng);
+      const double shift = s.hex && (r % 2) ? 0.5 : 0.0;
+      const double x = (c + 0.5 + shift) * out.pitch + j * u(rng);
+      const double y = (s.hex ? 0.5 * out.pitch + r * row : (r + 0.5) * out.pitch) + j * u(rng);
       out.p.add(x, y, a, 0, 0, 0, Group::Free, s.rho, static_cast<std::int64_t>(out.p.size()));
     }
-  out.box = Box{0.0, s.nx * out.pitch, 0.0, s.ny * out.pitch, false};
+  out.box = Box{0.0, s.nx * out.pitch, 0.0, s.hex ? (s.ny - 1) * row + out.pitch : s.ny * out.pitch, false};
   return out;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// The paper's initial sample (section 3): nx x ny powders on a square grid, no two
-// touching, radii Gaussian with mean a0 and sigma = Delta a0 / 100, truncated.
+// The paper's initial sample (section 3): nx x ny powders on a grid, no two touching,
+// radii Gaussian with mean a0 and sigma = Delta a0 / 100, truncated. The grid is square,
+// or hexagonal (odd rows shifted by half a pitch, rows sqrt(3)/2 pitch apart).
 #include <cstdint>
 
 #include "core/box.hpp"
@@ -16,6 +17,7 @@ struct SampleSpec {
   std::uint64_t seed = 1;
   double spacing = 1.1;     // pitch / largest possible diameter
   double jitter = 0.02;     // offset / pitch
+  bool hex = false;         // hexagonal grid instead of square
   double rho = 2.48e3;
 };
 

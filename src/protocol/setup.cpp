@@ -19,7 +19,8 @@ ContactParams contact_params(const ParamSet& ps) {
   c.eta_n = ps.real("contact.eta_n");
   c.eta_s = ps.real("contact.eta_s");
   c.s = ps.real("contact.s");
-  c.cap_mode = ps.text("contact.friction_cap") == "shifted" ? FrictionCap::Shifted : FrictionCap::Magnitude;
+  const std::string cap = ps.text("contact.friction_cap");
+  c.cap_mode = cap == "shifted" ? FrictionCap::Shifted : cap == "repulsive" ? FrictionCap::Repulsive : FrictionCap::Magnitude;
   c.branch = ps.text("contact.branch") == "unloading" ? BranchRule::Unloading : BranchRule::Velocity;
   return c;
 }

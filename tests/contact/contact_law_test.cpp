@@ -119,3 +119,30 @@ TEST(ContactLaw, ShiftedCapUsesPullOff) {
   const auto g = ContactLaw<PaperAdhesion>::eval(p, kH, pull, {d, -1.0, 0.0}, 1e-8, h2);
   EXPECT_NEAR(g.fs, 0.5 * std::fabs(g.fn), 1e-12 * pull);
 }
+
+TEST(ContactLaw, RepulsiveCapUsesForceBeforeAdhesion) {
+  // Eq. (2) read literally: cap = mu f_in, f_in = max(0, k_H d^1.5 + eta_n dd/dt) of eqs. (1), (3).
+  auto p = params(2.0);
+  p.cap_mode = FrictionCap::Repulsive;
+  const double kH = Hertz::k_H(hp, 1e-4, 1e-4), pull = PaperAdhesion::pull(kH, 4e-6), d = 1e-6, ddot = -0.01;
+  ContactHistory h{1e-4, 0};  // far past the stick limit
+  const auto f = ContactLaw<PaperAdhesion>::eval(p, kH, pull, {d, ddot, 0.0}, 1e-8, h);
+  const double fin = kH * std::pow(d, 1.5) + 8e-5 * ddot;
+  ASSERT_GT(fin, 0.0);
+  EXPECT_NEAR(f.fn, fin - pull, 1e-12 * pull);  // departing: shifted, attractive here
+  EXPECT_LT(f.fn, 0.0);
+  EXPECT_NEAR(f.fs, 0.5 * fin, 1e-12 * fin);
+  EXPECT_NEAR(h.ds, 0.5 * fin / (0.41 * kH * std::sqrt(d)), 1e-12 * h.ds);
+  // Departing so fast that the damping makes f_in negative: clipped to 0, so no friction.
+  ContactHistory h2{1e-4, 0};
+  const double fast = -2.0 * kH * std::pow(d, 1.5) / 8e-5;
+  const auto g = ContactLaw<PaperAdhesion>::eval(p, kH, pull, {d, fast, 0.0}, 1e-8, h2);
+  EXPECT_NEAR(g.fn, -pull, 1e-12 * pull);
+  EXPECT_EQ(g.fs, 0.0);
+  // Under the magnitude cap the same departing state holds mu |f_in - pull|, a different value.
+  p.cap_mode = FrictionCap::Magnitude;
+  ContactHistory h3{1e-4, 0};
+  const auto m = ContactLaw<PaperAdhesion>::eval(p, kH, pull, {d, ddot, 0.0}, 1e-8, h3);
+  EXPECT_NEAR(m.fs, 0.5 * std::fabs(fin - pull), 1e-12 * pull);
+  EXPECT_GT(std::fabs(m.fs - f.fs), 1e-3 * fin);
+}

@@ -12,9 +12,10 @@ using namespace crumble;
 using namespace crumble::test;
 
 namespace {
-void setup(Engine& e, KernelKind k, double chi) {
+void setup(Engine& e, KernelKind k, double chi, FrictionCap cap = FrictionCap::Magnitude) {
   random_packing(e, 14, 12, 1e-4, 0.03, 0.3, 11, false, 1.99, 0.01);
   e.cp = paper_contact(chi, 8e-5, 5e-5);
+  e.cp.cap_mode = cap;
   e.set.dt = 1e-8;
   e.set.skin = 1e-6;  // rebuilds (and re-sorts) every few dozen steps
   e.set.kernel = k;
@@ -24,10 +25,11 @@ void setup(Engine& e, KernelKind k, double chi) {
 }  // namespace
 
 TEST(PairKernel, FastPathMatchesReference) {
-  for (double chi : {0.0, 2.0}) {
+  for (const auto& [chi, cap] : {std::pair{0.0, FrictionCap::Magnitude}, std::pair{2.0, FrictionCap::Magnitude},
+                                 std::pair{2.0, FrictionCap::Shifted}, std::pair{2.0, FrictionCap::Repulsive}}) {
     Engine fast, ref;
-    setup(fast, KernelKind::Fast, chi);
-    setup(ref, KernelKind::Reference, chi);
+    setup(fast, KernelKind::Fast, chi, cap);
+    setup(ref, KernelKind::Reference, chi, cap);
     EXPECT_EQ(fast.touching, ref.touching);
     for (int k = 0; k < 6; ++k) {
       fast.run(100);
@@ -44,7 +46,7 @@ TEST(PairKernel, FastPathMatchesReference) {
       worst = std::max({worst, std::fabs(fast.box.wrap_x(fast.p.x[f]) - ref.box.wrap_x(ref.p.x[r])),
                         std::fabs(fast.p.y[f] - ref.p.y[r])});
     }
-    EXPECT_LT(worst, 1e-13) << "chi " << chi;
+    EXPECT_LT(worst, 1e-13) << "chi " << chi << " cap " << int(cap);
     EXPECT_EQ(fast.touching, ref.touching);
     EXPECT_GT(fast.touching, 50u);
   }

@@ -1,0 +1,85 @@
+#pragma once
+// One stage of the experiment (Fig. 2): what it does at its start, around every step,
+// when it is done and at its end, and the state a checkpoint must keep. Each stage type
+// is one file in protocol/stages/ and one line in stage_registry.cpp; its parameters
+// are the "stage.TYPE.*" keys of the parameter table.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/parameters.hpp"
+#include "integrate/engine.hpp"
+#include "io/log.hpp"
+
+namespace crumble {
+
+class BinaryWriter;
+class BinaryReader;
+using IdPair = std::pair<std::int64_t, std::int64_t>;
+
+struct StageRecord {
+  std::string type;
+  std::int64_t steps = 0;
+  double sim_time = 0.0;
+  double wall_seconds = 0.0;
+  std::string end_reason;
+};
+
+// What the stages share and a resumed run needs besides the engine and the stage's own state.
+struct ExperimentState {
+  std::int32_t stage = 0;          // index into ParamSet::stages
+  bool begun = false;              // current stage's begin() done
+  std::int64_t stage_step = 0;     // steps done in the current stage
+  std::int64_t stage_total = 0;    // planned steps (0: open-ended); the progress bar's 100%
+  double stage_wall = 0.0;         // wall seconds spent in the current stage so far
+  bool layers = false;             // black/gray picked
+  double height = 0.0;             // sample height H at the start of the stage [m]
+  double x0 = 0.0;                 // gray displacement at the start of the stage [m]
+  std::vector<IdPair> initial;     // contacts at the start of fracture
+  double free_area = -1.0;         // S_f after relaxation (eq. 4), -1 until known
+  double coordination = -1.0;      // mean coordination after relaxation
+  double wall_before = 0.0;        // wall seconds of earlier sessions of this run
+  std::vector<StageRecord> done;
+};
+
+// The run as a stage sees it.
+struct StageContext {
+  Engine& e;
+  ExperimentState& st;
+  const ParamSet& ps;
+  Log& log;
+
+  double mean_diameter() const;
+  // Height of the packing: highest top minus lowest bottom of the powders [m].
+  double sample_height() const;
+  // Shear strain: gray displacement since the stage began over H (section 3).
+  double strain() const;
+  // Black (fixed) and gray (rigid) layers: centres within boundary.layer mean
+  // diameters of the lowest / highest centre. Removes the walls.
+  void pick_layers();
+};
+
+class Stage {
+ public:
+  virtual ~Stage() = default;
+  virtual void begin(StageContext& x, const StageConfig& sc) = 0;
+  virtual void before_step(StageContext&, const StageConfig&) {}
+  virtual void after_step(StageContext&, const StageConfig&) {}
+  virtual bool done(StageContext& x, const StageConfig& sc, std::string& reason) = 0;
+  virtual void end(StageContext&, const StageConfig&) {}
+  // A few words for the progress line (e.g. the strain).
+  virtual std::string progress(const StageContext&) const { return {}; }
+  virtual bool writes_timeseries() const { return true; }
+  // The crack analysis runs when this stage ends (fracture).
+  virtual bool analyze_at_end() const { return false; }
+  virtual void save(BinaryWriter&) const {}
+  virtual void load(BinaryReader&) {}
+};
+
+// The registry (stage_registry.cpp): a new stage for each type name.
+std::unique_ptr<Stage> make_stage(const std::string& type);
+std::vector<std::string> registered_stage_types();
+
+}  // namespace crumble

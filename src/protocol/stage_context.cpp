@@ -1,0 +1,57 @@
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "protocol/stage.hpp"
+
+namespace crumble {
+
+double StageContext::mean_diameter() const {
+  return 2.0 * std::accumulate(e.p.radius.begin(), e.p.radius.end(), 0.0) / static_cast<double>(e.p.size());
+}
+
+double StageContext::sample_height() const {
+  const auto& p = e.p;
+  double lo = 1e300, hi = -1e300;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    lo = std::min(lo, p.y[i] - p.radius[i]);
+    hi = std::max(hi, p.y[i] + p.radius[i]);
+  }
+  return hi - lo;
+}
+
+double StageContext::strain() const { return st.height > 0 ? (e.rigid.x_disp - st.x0) / st.height : 0.0; }
+
+void StageContext::pick_layers() {
+  auto& p = e.p;
+  const double t = ps.real("boundary.layer") * mean_diameter();
+  const auto [mn, mx] = std::minmax_element(p.y.begin(), p.y.end());
+  const double ylo = *mn, yhi = *mx;
+  std::size_t nb = 0, ng = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.y[i] < ylo + t) {
+      p.group[i] = static_cast<std::uint8_t>(Group::Fixed);
+      ++nb;
+    } else if (p.y[i] > yhi - t) {
+      p.group[i] = static_cast<std::uint8_t>(Group::Rigid);
+      ++ng;
+    } else {
+      continue;
+    }
+    p.vx[i] = p.vy[i] = p.omega[i] = 0.0;
+  }
+  if (ng == 0 || nb == 0 || nb + ng >= p.size())
+    throw std::runtime_error(fmt::format("layer pick left {} black, {} gray, {} free powders: boundary.layer too large "
+                                         "for the sample", nb, ng, p.size() - nb - ng));
+  e.walls.clear();
+  e.rigid = RigidLayer{};
+  e.refresh_groups();
+  st.layers = true;
+  log.info("layers: {} black (fixed), {} gray (rigid, mass {:.4g} kg), {} free; thickness {:.4g} m", nb, ng,
+           e.rigid.mass, p.size() - nb - ng, t);
+}
+
+}  // namespace crumble

@@ -1,0 +1,193 @@
+// Fig. 2 (1): "the powders are uniformly compressed with pressure P_e".
+//   piston: a flat top wall of given mass pushed by P_e x width (a compaction front
+//           runs down the sample from the wall);
+//   affine: the box height H shrinks and every free powder's y is remapped affinely
+//           (y -> y_lo + (y - y_lo)(1 - rate dt)), the rate driven by the pressure P on
+//           the top wall: rate = (affine_speed / H) clamp(1 - P/P_e, -1, 1), or rate_max
+//           while no powders touch. The top moves at most at affine_speed: faster, the
+//           loop outruns the sound crossing of the sample and P overshoots.
+// At rest: either the packing and the wall stop moving over a check window (sees rest
+// through the time-step chatter of the velocity branch rule), or the kinetic energy
+// per powder and the wall speed fall below thresholds.
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "io/binary_stream.hpp"
+#include "protocol/stages/stages.hpp"
+
+namespace crumble {
+
+void CompressStage::begin(StageContext& x, const StageConfig& sc) {
+  auto& e = x.e;
+  const double a0 = 0.5 * x.mean_diameter();
+  const double row_mass = static_cast<double>(x.ps.integer("sample.nx")) * (4.0 / 3.0) * M_PI *
+                          x.ps.real("material.rho") * a0 * a0 * a0;
+  e.walls = closing_walls(e.box.ylo, e.box.yhi);
+  FlatWall& hi = e.walls.back();
+  affine_ = sc.text("mode") == "affine";
+  hi.movable = !affine_;  // affine: the stage moves the wall itself
+  hi.mass = sc.real("wall_mass") * row_mass;
+  hi.pressure = sc.real("pressure");
+  hi.vmax = sc.real("wall_vmax");
+  rate_ = 0.0;
+  const auto& p = e.p;
+  mx_.assign(p.size(), 0.0);
+  my_.assign(p.size(), 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    mx_[p.id[i]] = p.x[i];
+    my_[p.id[i]] = p.y[i];
+  }
+  sx_.assign(p.size(), 0.0);
+  sy_.assign(p.size(), 0.0);
+  wall_mean_ = hi.y;
+  wall_sum_ = 0.0;
+  samples_ = windows_ = 0;
+  const double H0 = hi.y - e.walls.front().y;
+  // Auto time limit: a safety net no normal run reaches (the piston crosses the whole
+  // height twice at its speed limit, and the affine top at its own).
+  const double tmax = sc.is_auto("max_time") ? 2.0 * H0 / (affine_ ? sc.real("affine_speed") : hi.vmax)
+                                             : sc.real("max_time");
+  x.st.stage_total = static_cast<std::int64_t>(std::llround(tmax / e.set.dt));
+  const std::string rest =
+      sc.text("rest_criterion") == "motion"
+          ? fmt::format("positions averaged over windows of {:g} s move slower than {:g} m/s (all but {:g} of "
+                        "the powders) and the wall slower than {:g} m/s",
+                        sc.real("rest_window"), sc.real("rest_speed"), sc.real("rest_movers"),
+                        sc.real("rest_wall_speed"))
+          : fmt::format("KE/powder < {:g} J and wall speed < {:g} m/s", sc.real("rest_ke"), sc.real("rest_wall_speed"));
+  if (affine_)
+    x.log.info("stage compress (affine): P_e = {:g} N/m, top speed at most {:g} m/s ({:g} 1/s before contact), H0 = "
+               "{:.4g} m; at rest when {}; at most {:.4g} s",
+               hi.pressure, sc.real("affine_speed"), sc.real("rate_max"), H0, rest, tmax);
+  else
+    x.log.info("stage compress (piston): P_e = {:g} N/m on a wall of {:.4g} kg (speed limit {:g} m/s); at rest when "
+               "{}; at most {:.4g} s",
+               hi.pressure, hi.mass, hi.vmax, rest, tmax);
+}
+
+void CompressStage::before_step(StageContext& x, const StageConfig& sc) {
+  if (!affine_) return;
+  auto& e = x.e;
+  FlatWall& hi = e.walls.back();
+  const double ylo = e.walls.front().y;
+  const double Pe = hi.pressure, P = hi.contact_force / e.box.lx();
+  const double H = hi.y - ylo;
+  rate_ = (e.touching == 0 ? sc.real("rate_max") : sc.real("affine_speed") / H) * std::clamp(1.0 - P / Pe, -1.0, 1.0);
+  const double s = 1.0 - rate_ * e.set.dt;
+  auto& p = e.p;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.group_of(i) == Group::Free) p.y[i] = ylo + (p.y[i] - ylo) * s;
+  hi.vy = -rate_ * (hi.y - ylo);  // for the wall contact's damping
+  hi.y = ylo + (hi.y - ylo) * s;
+}
+
+bool CompressStage::done(StageContext& x, const StageConfig& sc, std::string& reason) {
+  auto& e = x.e;
+  const auto k = x.st.stage_step;
+  const FlatWall& hi = e.walls.back();
+  if (k > 0 && k % sc.integer("check_every") == 0) {
+    const double vw_now = std::fabs(hi.vy);
+    if (sc.text("rest_criterion") == "energy") {
+      const double ke = e.kinetic_energy() / static_cast<double>(e.p.size());
+      if (ke < sc.real("rest_ke") && vw_now < sc.real("rest_wall_speed")) {
+        reason = fmt::format("at rest: KE/powder {:.3g} J < {:g}, wall speed {:.3g} m/s < {:g}", ke,
+                             sc.real("rest_ke"), vw_now, sc.real("rest_wall_speed"));
+        return true;
+      }
+    } else if (motion_sample(x, sc, reason)) {
+      return true;
+    }
+  }
+  if (k >= x.st.stage_total) {
+    reason = fmt::format("time limit {:.4g} s reached before rest", static_cast<double>(x.st.stage_total) * e.set.dt);
+    return true;
+  }
+  return false;
+}
+
+bool CompressStage::motion_sample(StageContext& x, const StageConfig& sc, std::string& reason) {
+  auto& e = x.e;
+  const auto& p = e.p;
+  const FlatWall& hi = e.walls.back();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto id = static_cast<std::size_t>(p.id[i]);
+    double dx = p.x[i] - mx_[id];
+    dx += e.box.image_shift_x(dx);
+    sx_[id] += dx;
+    sy_[id] += p.y[i] - my_[id];
+  }
+  wall_sum_ += hi.y - wall_mean_;
+  const double T = static_cast<double>(sc.integer("check_every")) * e.set.dt;
+  if (static_cast<double>(++samples_) * T < sc.real("rest_window")) return false;
+  // Window done: compare its mean positions with the previous window's.
+  const double n = static_cast<double>(samples_), lim = sc.real("rest_speed") * n * T;
+  std::size_t movers = 0, nfree = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.group_of(i) != Group::Free) continue;
+    const auto id = static_cast<std::size_t>(p.id[i]);
+    const double dx = sx_[id] / n, dy = sy_[id] / n;
+    if (dx * dx + dy * dy > lim * lim) ++movers;
+    ++nfree;
+  }
+  for (std::size_t id = 0; id < mx_.size(); ++id) {
+    mx_[id] += sx_[id] / n;
+    my_[id] += sy_[id] / n;
+    sx_[id] = sy_[id] = 0.0;
+  }
+  const double vw = std::fabs(wall_sum_ / n) / (n * T);
+  wall_mean_ += wall_sum_ / n;
+  wall_sum_ = 0.0;
+  samples_ = 0;
+  ++windows_;
+  movers_ = static_cast<double>(movers) / static_cast<double>(std::max<std::size_t>(nfree, 1));
+  wall_speed_ = vw;
+  const bool loaded = hi.contact_force > 0.5 * hi.pressure * e.box.lx();  // the wall bears P_e
+  if (windows_ >= 2 && loaded && movers_ <= sc.real("rest_movers") && vw < sc.real("rest_wall_speed")) {
+    reason = fmt::format("at rest: {} of {} powders and the wall ({:.3g} m/s) moved on average slower than {:g} m/s "
+                         "over the last {:.3g} s; wall force {:.4g} of P_e",
+                         movers, nfree, vw, sc.real("rest_speed"), n * T, hi.contact_force / (hi.pressure * e.box.lx()));
+    return true;
+  }
+  return false;
+}
+
+void CompressStage::end(StageContext& x, const StageConfig&) {
+  const FlatWall& hi = x.e.walls.back();
+  x.log.info("after compression: packing height {:.5g} m, wall at {:.5g} m with {:.4g} of P_e on it, {} contacts",
+             x.sample_height(), hi.y, hi.contact_force / (hi.pressure * x.e.box.lx()), x.e.touching);
+}
+
+std::string CompressStage::progress(const StageContext& x) const {
+  const FlatWall& hi = x.e.walls.back();
+  std::string s = fmt::format("P/P_e {:.3g}", hi.contact_force / (hi.pressure * x.e.box.lx()));
+  if (movers_ >= 0) s += fmt::format(", moving {:.2g}, wall {:.2g} m/s", movers_, wall_speed_);
+  return s;
+}
+
+void CompressStage::save(BinaryWriter& w) const {
+  w.put(affine_);
+  w.put(rate_);
+  for (const auto* v : {&mx_, &my_, &sx_, &sy_}) w.put_vec(*v);
+  w.put(wall_mean_);
+  w.put(wall_sum_);
+  w.put(samples_);
+  w.put(windows_);
+  w.put(movers_);
+  w.put(wall_speed_);
+}
+
+void CompressStage::load(BinaryReader& r) {
+  affine_ = r.get<bool>();
+  rate_ = r.get<double>();
+  for (auto* v : {&mx_, &my_, &sx_, &sy_}) r.get_vec(*v);
+  wall_mean_ = r.get<double>();
+  wall_sum_ = r.get<double>();
+  samples_ = r.get<std::int64_t>();
+  windows_ = r.get<std::int64_t>();
+  movers_ = r.get<double>();
+  wall_speed_ = r.get<double>();
+}
+
+}  // namespace crumble

@@ -1,0 +1,115 @@
+// Relaxation and fracture (Fig. 2 (2), (3)): the gray layer driven at V_e, free in y
+// under a downward pressure, the black layer fixed.
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "io/binary_stream.hpp"
+#include "protocol/stages/stages.hpp"
+
+namespace crumble {
+
+void begin_shear(StageContext& x, const StageConfig& sc) {
+  if (!x.st.layers) x.pick_layers();
+  x.st.height = x.sample_height();
+  x.st.x0 = x.e.rigid.x_disp;
+  x.e.rigid.pressure = sc.real("pressure");
+  x.e.rigid.free_y = true;
+}
+
+void RelaxStage::begin(StageContext& x, const StageConfig& sc) {
+  begin_shear(x, sc);
+  const double V = sc.real("velocity"), A = sc.real("gamma0") * x.st.height;
+  x.st.stage_total = static_cast<std::int64_t>(std::llround(sc.real("cycles") * 4.0 * A / (V * x.e.set.dt)));
+  x.log.info("stage relax: triangle wave at V_e = {:g} m/s to strain +-{:g} (+-{:.4g} m of H = {:.4g} m), {:g} cycles "
+             "= {} steps, P_0 = {:g} N/m",
+             V, sc.real("gamma0"), A, x.st.height, sc.real("cycles"), x.st.stage_total, sc.real("pressure"));
+}
+
+void RelaxStage::before_step(StageContext& x, const StageConfig& sc) {
+  // Triangle wave in displacement: +V to +A, -V to -A, +V back to 0, per cycle.
+  const double V = sc.real("velocity"), A = sc.real("gamma0") * x.st.height;
+  const double s = std::fmod(static_cast<double>(x.st.stage_step) * V * x.e.set.dt, 4.0 * A);
+  x.e.rigid.vx = (s < A || s >= 3.0 * A) ? V : -V;
+}
+
+bool RelaxStage::done(StageContext& x, const StageConfig& sc, std::string& reason) {
+  if (x.st.stage_step < x.st.stage_total) return false;
+  reason = fmt::format("{:g} cycles done", sc.real("cycles"));
+  return true;
+}
+
+void RelaxStage::end(StageContext& x, const StageConfig&) {
+  // S_f (eq. 4) over the whole sample: V = width x height of the packing.
+  double area = 0.0;
+  for (const double a : x.e.p.radius) area += M_PI * a * a;
+  const double V = x.e.box.lx() * x.sample_height();
+  x.st.free_area = (V - area) / V;
+  x.st.coordination = 2.0 * static_cast<double>(x.e.touching) / static_cast<double>(x.e.p.size());
+  x.log.info("after relaxation: S_f = {:.5f}, mean coordination {:.3f}", x.st.free_area, x.st.coordination);
+}
+
+std::string RelaxStage::progress(const StageContext& x) const { return fmt::format("strain {:.4f}", x.strain()); }
+
+void FractureStage::begin(StageContext& x, const StageConfig& sc) {
+  begin_shear(x, sc);
+  const double V = sc.real("velocity");
+  x.st.initial = x.e.touching_pairs();
+  peak_ = win_sum_ = 0.0;
+  win_n_ = 0;
+  below_since_ = -1.0;
+  x.st.stage_total = static_cast<std::int64_t>(std::llround(sc.real("max_strain") * x.st.height / (V * x.e.set.dt)));
+  x.log.info("stage fracture: V_e = {:g} m/s, P_1 = {:g} N/m, H = {:.4g} m, {} initial contacts; fractured when the "
+             "shear force stays below {:g} of its peak over strain {:g}, or at strain {:g}",
+             V, sc.real("pressure"), x.st.height, x.st.initial.size(), sc.real("drop_fraction"),
+             sc.real("hold_strain"), sc.real("max_strain"));
+}
+
+void FractureStage::before_step(StageContext& x, const StageConfig& sc) { x.e.rigid.vx = sc.real("velocity"); }
+
+void FractureStage::after_step(StageContext& x, const StageConfig& sc) {
+  // The sample resists the gray layer's motion: shear force = -f_x on gray.
+  win_sum_ += -x.e.rigid.fx;
+  if (++win_n_ < sc.integer("window")) return;
+  const double mean = win_sum_ / static_cast<double>(win_n_);
+  win_sum_ = 0.0;
+  win_n_ = 0;
+  peak_ = std::max(peak_, mean);
+  if (peak_ > 0 && mean < sc.real("drop_fraction") * peak_) {
+    if (below_since_ < 0) below_since_ = x.strain();
+  } else {
+    below_since_ = -1.0;
+  }
+}
+
+bool FractureStage::done(StageContext& x, const StageConfig& sc, std::string& reason) {
+  if (below_since_ >= 0 && x.strain() - below_since_ >= sc.real("hold_strain")) {
+    reason = fmt::format("fractured: shear force below {:g} of its peak {:.4g} N since strain {:.4g}",
+                         sc.real("drop_fraction"), peak_, below_since_);
+    return true;
+  }
+  if (x.st.stage_step >= x.st.stage_total) {
+    reason = fmt::format("strain limit {:g} reached (peak shear force {:.4g} N)", sc.real("max_strain"), peak_);
+    return true;
+  }
+  return false;
+}
+
+std::string FractureStage::progress(const StageContext& x) const { return fmt::format("strain {:.4f}", x.strain()); }
+
+void FractureStage::save(BinaryWriter& w) const {
+  w.put(peak_);
+  w.put(win_sum_);
+  w.put(win_n_);
+  w.put(below_since_);
+}
+
+void FractureStage::load(BinaryReader& r) {
+  peak_ = r.get<double>();
+  win_sum_ = r.get<double>();
+  win_n_ = r.get<std::int64_t>();
+  below_since_ = r.get<double>();
+}
+
+}  // namespace crumble

@@ -1,0 +1,76 @@
+#pragma once
+// The stage types of the registry (protocol/stage_registry.cpp).
+#include <vector>
+
+#include "protocol/stage.hpp"
+
+namespace crumble {
+
+// Free flight for stage.free.duration.
+class FreeStage : public Stage {
+ public:
+  void begin(StageContext& x, const StageConfig& sc) override;
+  bool done(StageContext& x, const StageConfig& sc, std::string& reason) override;
+  bool writes_timeseries() const override { return false; }
+};
+
+// Fig. 2 (1): the powders compressed under P_e until at rest, by a piston (a flat top
+// wall) or homogeneously (every y remapped affinely, the rate driven toward P_e).
+class CompressStage : public Stage {
+ public:
+  void begin(StageContext& x, const StageConfig& sc) override;
+  void before_step(StageContext& x, const StageConfig& sc) override;
+  bool done(StageContext& x, const StageConfig& sc, std::string& reason) override;
+  void end(StageContext& x, const StageConfig& sc) override;
+  std::string progress(const StageContext& x) const override;
+  void save(BinaryWriter& w) const override;
+  void load(BinaryReader& r) override;
+
+ private:
+  bool motion_sample(StageContext& x, const StageConfig& sc, std::string& reason);
+  bool affine_ = false;
+  double rate_ = 0.0;              // affine: compression rate, > 0 compresses [1/s]
+  // Motion criterion: positions averaged over a window (sampled every check_every steps),
+  // by powder id; a powder moves if its mean position moved by more than rest_speed x
+  // window since the previous window.
+  std::vector<double> mx_, my_;    // previous window's mean position [m]
+  std::vector<double> sx_, sy_;    // this window's sums of (position - previous mean) [m]
+  double wall_mean_ = 0.0, wall_sum_ = 0.0;
+  std::int64_t samples_ = 0;       // samples in this window
+  std::int64_t windows_ = 0;       // windows completed
+  double movers_ = -1.0;           // last check: fraction of powders moving, wall's mean speed [m/s]
+  double wall_speed_ = -1.0;
+};
+
+// Gray layer sheared under a pressure: what relaxation and fracture share.
+void begin_shear(StageContext& x, const StageConfig& sc);
+
+// Fig. 2 (2): triangle wave of the gray layer at V_e to strain +-gamma_0 under P_0.
+class RelaxStage : public Stage {
+ public:
+  void begin(StageContext& x, const StageConfig& sc) override;
+  void before_step(StageContext& x, const StageConfig& sc) override;
+  bool done(StageContext& x, const StageConfig& sc, std::string& reason) override;
+  void end(StageContext& x, const StageConfig& sc) override;
+  std::string progress(const StageContext& x) const override;
+};
+
+// Fig. 2 (3): the gray layer slides at V_e under P_1 until the material is fractured.
+class FractureStage : public Stage {
+ public:
+  void begin(StageContext& x, const StageConfig& sc) override;
+  void before_step(StageContext& x, const StageConfig& sc) override;
+  void after_step(StageContext& x, const StageConfig& sc) override;
+  bool done(StageContext& x, const StageConfig& sc, std::string& reason) override;
+  std::string progress(const StageContext& x) const override;
+  bool analyze_at_end() const override { return true; }
+  void save(BinaryWriter& w) const override;
+  void load(BinaryReader& r) override;
+
+ private:
+  double peak_ = 0.0, win_sum_ = 0.0;  // peak of the windowed shear force; running window sum [N]
+  std::int64_t win_n_ = 0;
+  double below_since_ = -1.0;          // strain at which the shear force fell below the drop level
+};
+
+}  // namespace crumble

@@ -1,0 +1,141 @@
+// The compression stage (Fig. 2 (1)): the motion rest criterion sees rest through the
+// chatter of the velocity branch rule; the affine mode remaps every powder uniformly and
+// drives the wall force to P_e; the stage continues exactly from a mid-stage checkpoint.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "io/config.hpp"
+#include "io/log.hpp"
+#include "protocol/experiment.hpp"
+#include "support/shell.hpp"
+
+namespace fs = std::filesystem;
+using namespace crumble;
+using crumble::test::slurp;
+
+namespace {
+// 16 x 16, chi = 2, the velocity branch rule (MODEL.md default): captured contacts chatter.
+const char* compress_case = R"(
+[sample]
+nx = 16
+ny = 16
+delta = 1.0
+seed = 5
+[contact]
+chi = 2.0
+[[stage]]
+type = "compress"
+check_every = 500
+[output]
+timeseries_every = 500
+checkpoint_every = 0
+)";
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("crumble_compress_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+struct InProcess {
+  ParamSet ps;
+  fs::path dir;
+  std::unique_ptr<Log> log;
+  std::unique_ptr<Experiment> x;
+  InProcess(const std::string& name, const std::vector<std::string>& sets, const char* toml = compress_case)
+      : ps(parse_config(toml, "case.toml", ".")), dir(scratch(name)) {
+    for (const auto& s : sets) apply_override(ps, s);
+    log = std::make_unique<Log>((dir / "log.txt").string(), true);
+    x = std::make_unique<Experiment>(ps, dir.string(), *log);
+  }
+};
+
+double wall_force_over_pe(const Experiment& x) {
+  const auto& w = const_cast<Experiment&>(x).engine().walls.back();
+  return w.contact_force / (25.0 * const_cast<Experiment&>(x).engine().box.lx());
+}
+}  // namespace
+
+TEST(Compress, MotionCriterionSeesRestThroughChatter) {
+  InProcess r("motion", {});
+  ASSERT_EQ(r.x->run(), 0);
+  const auto log = slurp(r.dir / "log.txt");
+  ASSERT_NE(log.find("stage compress ended: at rest"), std::string::npos) << log;
+  EXPECT_NEAR(wall_force_over_pe(*r.x), 1.0, 0.1);
+  const auto& e = r.x->engine();
+  const double steps = static_cast<double>(e.step_count);
+  // The kinetic energy stays at the chatter floor: the energy criterion on the same case
+  // does not see rest within twice the time the motion criterion needed.
+  InProcess q("energy", {"stage.compress.rest_criterion=\"energy\"",
+                         "stage.compress.max_time=" + std::to_string(2.0 * steps * e.set.dt)});
+  ASSERT_EQ(q.x->run(), 0);
+  const auto qlog = slurp(q.dir / "log.txt");
+  EXPECT_NE(qlog.find("stage compress ended: time limit"), std::string::npos) << qlog;
+  EXPECT_GT(q.x->engine().kinetic_energy() / static_cast<double>(e.p.size()), 1e-12);
+}
+
+TEST(Compress, AffineRemapIsUniformBeforeContact) {
+  // Before any contact the powders do not move by themselves (no gravity, v = 0): the
+  // remap alone moves them, so y / H stays what it was for every powder.
+  InProcess r("affine_uniform", {"stage.compress.mode=\"affine\""});
+  auto& e = r.x->engine();
+  std::vector<double> y0(e.p.size());
+  const double H0 = e.walls.back().y - e.walls.front().y;
+  for (std::size_t i = 0; i < e.p.size(); ++i) y0[e.p.id[i]] = e.p.y[i] / H0;
+  ASSERT_EQ(r.x->run(1000), 0);
+  ASSERT_EQ(e.touching, 0u);
+  const double H = e.walls.back().y - e.walls.front().y;
+  EXPECT_LT(H, 0.999 * H0);  // it did compress: rate_max 100/s over 1000 steps
+  // The rate is rate_max while nothing touches: H = H0 (1 - rate dt)^n.
+  EXPECT_NEAR(H / H0, std::pow(1.0 - 100.0 * e.set.dt, 1000), 1e-12);
+  for (std::size_t i = 0; i < e.p.size(); ++i) EXPECT_NEAR(e.p.y[i] / H, y0[e.p.id[i]], 1e-12);
+}
+
+TEST(Compress, AffineReachesPePressureAndRest) {
+  InProcess r("affine_rest", {"stage.compress.mode=\"affine\""});
+  ASSERT_EQ(r.x->run(), 0);
+  const auto log = slurp(r.dir / "log.txt");
+  ASSERT_NE(log.find("stage compress ended: at rest"), std::string::npos) << log;
+  EXPECT_NEAR(wall_force_over_pe(*r.x), 1.0, 0.05);
+  // A dense packing: area fraction of the discs between the walls.
+  const auto& e = r.x->engine();
+  double area = 0;
+  for (double a : e.p.radius) area += M_PI * a * a;
+  const double phi = area / (e.box.lx() * (e.walls.back().y - e.walls.front().y));
+  EXPECT_GT(phi, 0.70);  // adhesive discs (chi = 2) pack loosely
+  EXPECT_LT(phi, 0.92);
+}
+
+TEST(Compress, ContinuesExactlyFromAMidStageCheckpoint) {
+  for (const char* mode : {"piston", "affine"}) {
+    const std::string m = std::string("stage.compress.mode=\"") + mode + "\"";
+    InProcess full(std::string("full_") + mode, {m});
+    ASSERT_EQ(full.x->run(), 0);
+    // Same run with a checkpoint every 1500 steps, abandoned after 4000 steps; resumed
+    // from the checkpoint of step 3000 it must end in the same state, bit for bit.
+    {
+      InProcess cut(std::string("cut_") + mode, {m, "output.checkpoint_every=1500"});
+      ASSERT_EQ(cut.x->run(4000), 0);
+      ASSERT_FALSE(cut.x->finished());
+    }
+    ParamSet ps = parse_config(compress_case, "case.toml", ".");
+    apply_override(ps, m);
+    apply_override(ps, "output.checkpoint_every=1500");
+    const fs::path dir = fs::temp_directory_path() / (std::string("crumble_compress_cut_") + mode);
+    Log log((dir / "log2.txt").string(), true);
+    Experiment x = Experiment::resume(ps, dir.string(), log);
+    ASSERT_EQ(x.engine().step_count, 3000);
+    ASSERT_EQ(x.run(), 0);
+    const auto& a = full.x->engine().p;
+    const auto& b = x.engine().p;
+    ASSERT_EQ(full.x->engine().step_count, x.engine().step_count) << mode;
+    EXPECT_EQ(a.id, b.id);
+    EXPECT_EQ(a.x, b.x) << mode;
+    EXPECT_EQ(a.y, b.y) << mode;
+    EXPECT_EQ(a.vy, b.vy) << mode;
+  }
+}
