@@ -1,5 +1,7 @@
 #include "analysis/cracks.hpp"
 
+#include "analysis/union_find.hpp"
+
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
@@ -41,21 +43,6 @@ std::vector<Edge> to_edges(std::span<const ContactPair> pairs, const std::unorde
   e.erase(std::unique(e.begin(), e.end()), e.end());
   return e;
 }
-
-struct UnionFind {
-  std::vector<std::size_t> parent, size;
-  explicit UnionFind(std::size_t n) : parent(n), size(n, 1) { std::iota(parent.begin(), parent.end(), 0); }
-  std::size_t find(std::size_t v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];  // path halving
-    return v;
-  }
-  void unite(std::size_t a, std::size_t b) {
-    a = find(a), b = find(b);
-    if (a == b) return;
-    if (size[a] < size[b]) std::swap(a, b);
-    parent[b] = a, size[a] += size[b];
-  }
-};
 
 CrackResult analyse(std::size_t n, const std::vector<Edge>& initial, const std::vector<Edge>& fin,
                     const CrackOptions& o) {

@@ -32,6 +32,8 @@ RunAnalysis analyze_fracture(const Particles& p, const Box& box,
     fin.push_back({a, b});
   }
   r.cracks = find_cracks(std::span<const std::int64_t>(p.id), ini, fin, CrackOptions{o.lost_contacts, o.min_cluster});
+  r.fragments = find_fragments(std::span<const std::int64_t>(p.id), fin);
+  r.min_cluster = static_cast<std::size_t>(o.min_cluster);
 
   // Domain: the box width (periodic) and the packing's height.
   double ylo = 1e300, yhi = -1e300;
@@ -76,6 +78,19 @@ std::vector<std::pair<std::string, std::string>> RunAnalysis::json_items() const
   j.emplace_back("dropped_clusters", json_num(static_cast<std::int64_t>(cracks.n_dropped_clusters)));
   j.emplace_back("initial_contacts", json_num(static_cast<std::int64_t>(initial_contacts)));
   j.emplace_back("broken_contacts", json_num(static_cast<std::int64_t>(broken_contacts)));
+  // Fragments: all pieces, pieces of at least min_cluster powders, the largest's share.
+  const auto& fs = fragments.sizes;
+  const double n = static_cast<double>(cracks.lost.size());
+  j.emplace_back("fragments", json_num(static_cast<std::int64_t>(fs.size())));
+  j.emplace_back("fragments_min_cluster", json_num(static_cast<std::int64_t>(fragments.count(min_cluster))));
+  j.emplace_back("largest_fragment_fraction", json_num(fs.empty() ? 0.0 : static_cast<double>(fs[0]) / n));
+  j.emplace_back("second_fragment_fraction", json_num(fs.size() < 2 ? 0.0 : static_cast<double>(fs[1]) / n));
+  {
+    std::vector<double> sizes;
+    for (const auto s : fs)
+      if (s >= min_cluster) sizes.push_back(static_cast<double>(s));
+    j.emplace_back("fragment_sizes", json_array(sizes));
+  }
   if (has_fractal) {
     std::vector<double> counts(boxes.counts.begin(), boxes.counts.end());
     JsonObject fit;

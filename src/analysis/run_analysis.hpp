@@ -9,6 +9,7 @@
 
 #include "analysis/box_count.hpp"
 #include "analysis/cracks.hpp"
+#include "analysis/fragments.hpp"
 #include "core/box.hpp"
 #include "core/particles.hpp"
 
@@ -25,6 +26,8 @@ struct RunAnalysisOptions {
 struct RunAnalysis {
   CrackResult cracks;
   BoxCountResult boxes;
+  FragmentResult fragments;  // pieces of the final contact network (layers included)
+  std::size_t min_cluster = 7;
   bool has_fractal = false;  // false when fewer than 2 crack powders remain
   std::size_t initial_contacts = 0, broken_contacts = 0;
   // Keys for summary.json (fractal_dimension, fractal_fit_r2, crack_powders, ...).

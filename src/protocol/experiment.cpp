@@ -56,6 +56,7 @@ void put_state(BinaryWriter& w, const ExperimentState& s) {
   w.put_vec(s.initial);
   w.put(s.free_area);
   w.put(s.coordination);
+  w.put(s.six_fraction);
   w.put(s.wall_before);
   w.put<std::uint64_t>(s.done.size());
   for (const auto& r : s.done) {
@@ -79,6 +80,7 @@ void get_state(BinaryReader& r, ExperimentState& s) {
   r.get_vec(s.initial);
   s.free_area = r.get<double>();
   s.coordination = r.get<double>();
+  s.six_fraction = r.get<double>();
   s.wall_before = r.get<double>();
   const auto n = r.get<std::uint64_t>();
   s.done.resize(n);
@@ -298,6 +300,7 @@ void Experiment::write_summary(double wall_total) {
       .raw("stages", stages)
       .num("free_area_fraction", st_.free_area >= 0 ? st_.free_area : NAN)
       .num("mean_coordination", st_.coordination >= 0 ? st_.coordination : NAN)
+      .num("six_contact_fraction", st_.six_fraction >= 0 ? st_.six_fraction : NAN)
       .raw("parameters", params.text());
   for (const auto& [k, v] : analysis_items_) j.raw(k, v);
   std::ofstream(fs::path(out_) / "summary.json") << j.text(2) << "\n";

@@ -40,6 +40,7 @@ struct ExperimentState {
   std::vector<IdPair> initial;     // contacts at the start of fracture
   double free_area = -1.0;         // S_f after relaxation (eq. 4), -1 until known
   double coordination = -1.0;      // mean coordination after relaxation
+  double six_fraction = -1.0;      // free powders with >= 6 contacts after relaxation (hexagonal order)
   double wall_before = 0.0;        // wall seconds of earlier sessions of this run
   std::vector<StageRecord> done;
 };

@@ -152,9 +152,11 @@ int run_point(const SweepPlan& plan, const SweepPoint& pt, const std::string& ex
 }
 
 void write_sweep_tables(const SweepPlan& plan) {
-  const std::vector<std::string> keys = {"particles",        "fractal_dimension", "fractal_fit_r2", "free_area_fraction",
-                                         "mean_coordination", "crack_powders",     "crack_clusters", "broken_contacts",
-                                         "wall_seconds"};
+  const std::vector<std::string> keys = {"particles",          "fractal_dimension",     "fractal_fit_r2",
+                                         "free_area_fraction", "mean_coordination",     "six_contact_fraction",
+                                         "crack_powders",      "crack_clusters",        "broken_contacts",
+                                         "fragments",          "fragments_min_cluster", "largest_fragment_fraction",
+                                         "second_fragment_fraction", "wall_seconds"};
   std::ofstream csv(fs::path(plan.out) / "sweep.csv");
   csv << "chi,delta,seed,run_dir,status";
   for (const auto& k : keys) csv << "," << k;

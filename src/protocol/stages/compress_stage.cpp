@@ -42,7 +42,7 @@ void CompressStage::begin(StageContext& x, const StageConfig& sc) {
   sx_.assign(p.size(), 0.0);
   sy_.assign(p.size(), 0.0);
   wall_mean_ = hi.y;
-  wall_sum_ = 0.0;
+  wall_sum_ = force_sum_ = 0.0;
   samples_ = windows_ = 0;
   const double H0 = hi.y - e.walls.front().y;
   // Auto time limit: a safety net no normal run reaches (the piston crosses the whole
@@ -53,9 +53,9 @@ void CompressStage::begin(StageContext& x, const StageConfig& sc) {
   const std::string rest =
       sc.text("rest_criterion") == "motion"
           ? fmt::format("positions averaged over windows of {:g} s move slower than {:g} m/s (all but {:g} of "
-                        "the powders) and the wall slower than {:g} m/s",
+                        "the powders) and the wall slower than {:g} m/s, its mean force within {:g} of P_e",
                         sc.real("rest_window"), sc.real("rest_speed"), sc.real("rest_movers"),
-                        sc.real("rest_wall_speed"))
+                        sc.real("rest_wall_speed"), sc.real("rest_pressure_tol"))
           : fmt::format("KE/powder < {:g} J and wall speed < {:g} m/s", sc.real("rest_ke"), sc.real("rest_wall_speed"));
   if (affine_)
     x.log.info("stage compress (affine): P_e = {:g} N/m, top speed at most {:g} m/s ({:g} 1/s before contact), H0 = "
@@ -119,6 +119,7 @@ bool CompressStage::motion_sample(StageContext& x, const StageConfig& sc, std::s
     sy_[id] += p.y[i] - my_[id];
   }
   wall_sum_ += hi.y - wall_mean_;
+  force_sum_ += hi.contact_force / (hi.pressure * e.box.lx());
   const double T = static_cast<double>(sc.integer("check_every")) * e.set.dt;
   if (static_cast<double>(++samples_) * T < sc.real("rest_window")) return false;
   // Window done: compare its mean positions with the previous window's.
@@ -138,16 +139,17 @@ bool CompressStage::motion_sample(StageContext& x, const StageConfig& sc, std::s
   }
   const double vw = std::fabs(wall_sum_ / n) / (n * T);
   wall_mean_ += wall_sum_ / n;
-  wall_sum_ = 0.0;
+  const double load = force_sum_ / n;  // mean wall force over P_e x width
+  wall_sum_ = force_sum_ = 0.0;
   samples_ = 0;
   ++windows_;
   movers_ = static_cast<double>(movers) / static_cast<double>(std::max<std::size_t>(nfree, 1));
   wall_speed_ = vw;
-  const bool loaded = hi.contact_force > 0.5 * hi.pressure * e.box.lx();  // the wall bears P_e
+  const bool loaded = std::fabs(load - 1.0) < sc.real("rest_pressure_tol");  // the packing bears P_e
   if (windows_ >= 2 && loaded && movers_ <= sc.real("rest_movers") && vw < sc.real("rest_wall_speed")) {
     reason = fmt::format("at rest: {} of {} powders and the wall ({:.3g} m/s) moved on average slower than {:g} m/s "
-                         "over the last {:.3g} s; wall force {:.4g} of P_e",
-                         movers, nfree, vw, sc.real("rest_speed"), n * T, hi.contact_force / (hi.pressure * e.box.lx()));
+                         "over the last {:.3g} s; mean wall force {:.4g} of P_e",
+                         movers, nfree, vw, sc.real("rest_speed"), n * T, load);
     return true;
   }
   return false;
@@ -172,6 +174,7 @@ void CompressStage::save(BinaryWriter& w) const {
   for (const auto* v : {&mx_, &my_, &sx_, &sy_}) w.put_vec(*v);
   w.put(wall_mean_);
   w.put(wall_sum_);
+  w.put(force_sum_);
   w.put(samples_);
   w.put(windows_);
   w.put(movers_);
@@ -184,6 +187,7 @@ void CompressStage::load(BinaryReader& r) {
   for (auto* v : {&mx_, &my_, &sx_, &sy_}) r.get_vec(*v);
   wall_mean_ = r.get<double>();
   wall_sum_ = r.get<double>();
+  force_sum_ = r.get<double>();
   samples_ = r.get<std::int64_t>();
   windows_ = r.get<std::int64_t>();
   movers_ = r.get<double>();

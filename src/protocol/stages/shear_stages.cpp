@@ -47,7 +47,17 @@ void RelaxStage::end(StageContext& x, const StageConfig&) {
   const double V = x.e.box.lx() * x.sample_height();
   x.st.free_area = (V - area) / V;
   x.st.coordination = 2.0 * static_cast<double>(x.e.touching) / static_cast<double>(x.e.p.size());
-  x.log.info("after relaxation: S_f = {:.5f}, mean coordination {:.3f}", x.st.free_area, x.st.coordination);
+  // Crystalline order: a free powder in a hexagonal crystal touches 6 others.
+  const auto counts = x.e.contact_counts();
+  std::size_t six = 0, nfree = 0;
+  for (std::size_t i = 0; i < counts.size(); ++i)
+    if (x.e.p.group_of(i) == Group::Free) {
+      ++nfree;
+      six += counts[i] >= 6 ? 1 : 0;
+    }
+  x.st.six_fraction = nfree ? static_cast<double>(six) / static_cast<double>(nfree) : 0.0;
+  x.log.info("after relaxation: S_f = {:.5f}, mean coordination {:.3f}, {:.3f} of the free powders with >= 6 contacts",
+             x.st.free_area, x.st.coordination, x.st.six_fraction);
 }
 
 std::string RelaxStage::progress(const StageContext& x) const { return fmt::format("strain {:.4f}", x.strain()); }

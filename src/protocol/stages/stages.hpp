@@ -35,7 +35,7 @@ class CompressStage : public Stage {
   // window since the previous window.
   std::vector<double> mx_, my_;    // previous window's mean position [m]
   std::vector<double> sx_, sy_;    // this window's sums of (position - previous mean) [m]
-  double wall_mean_ = 0.0, wall_sum_ = 0.0;
+  double wall_mean_ = 0.0, wall_sum_ = 0.0, force_sum_ = 0.0;  // force_sum_: wall force / (P_e width)
   std::int64_t samples_ = 0;       // samples in this window
   std::int64_t windows_ = 0;       // windows completed
   double movers_ = -1.0;           // last check: fraction of powders moving, wall's mean speed [m/s]
