@@ -13,14 +13,18 @@ Inputs (all inside SWEEP_DIR):
                    crack_powders,crack_clusters,broken_contacts,wall_seconds
                    (chi and delta in percent, run_dir relative to SWEEP_DIR,
                    status "done" or "failed"; only done rows are used)
-  breakpoints.csv  chi,delta_g,slope_left,slope_right,rms,points
-                   (two-segment fit of S_f against Delta, one row per chi;
-                   optional - without it Fig. 5 has no breakpoints)
+  breakpoints.csv  chi,delta_g,slope_left,slope_right,rms,points[,y_break,
+                   delta_g_boot_mean,delta_g_boot_sd,delta_g_p16,delta_g_p84]
+                   (two-segment fit of S_f against Delta, one row per chi, with
+                   its bootstrap over seeds; optional - without it Fig. 5 has
+                   no breakpoints)
   <run_dir>/crack_map.png  crack map of each run (optional, for Fig. 3)
 
 Outputs (in SWEEP_DIR/figures/):
   fig4_fractal_dimension.<fmt>  D_f against Delta, one line per chi
   fig5_free_area.<fmt>          S_f against Delta, breakpoints Delta_g as "+"
+  fig_fragments.<fmt>           fragments after fracture against Delta (when
+                                sweep.csv has fragments_min_cluster)
   fig3_crack_maps.png           grid of crack maps, rows chi, columns Delta
                                 (always PNG: it is a mosaic of raster images)
 
@@ -128,7 +132,10 @@ def read_breakpoints(sweep_dir):
             table[key(chi)] = (to_float(row["delta_g"]),
                                to_float(row["slope_left"]),
                                to_float(row["slope_right"]),
-                               to_float(row.get("y_break", "")))
+                               to_float(row.get("y_break", "")),
+                               to_float(row.get("delta_g_boot_sd", "")),
+                               to_float(row.get("delta_g_p16", "")),
+                               to_float(row.get("delta_g_p84", "")))
     return table
 
 
@@ -231,12 +238,13 @@ def figure_free_area(runs, breakpoints, colours, out_dir, formats):
     handles = plot_per_chi(ax, stats, colours)
     labels = []  # each chi's line relabelled with its Delta_g
     for chi, (delta, mean, _std, _count) in stats.items():
-        delta_g, slope_l, slope_r, y_break = breakpoints.get(chi, (math.nan,) * 4)
+        delta_g, slope_l, slope_r, y_break, g_sd, g_lo, g_hi = breakpoints.get(chi, (math.nan,) * 7)
         if not math.isfinite(delta_g):
             labels.append(rf"$\chi$ = {fmt_pct(chi)}%, $\Delta_{{\rm g}}$ = n/a")
             continue
+        spread = rf" $\pm$ {g_sd:.2f}" if math.isfinite(g_sd) else ""
         labels.append(rf"$\chi$ = {fmt_pct(chi)}%, "
-                      rf"$\Delta_{{\rm g}}$ = {delta_g:.2f}%")
+                      rf"$\Delta_{{\rm g}}$ = {delta_g:.2f}{spread}%")
         # The fit's own value at the breakpoint when known, else the data interpolated.
         s_g = y_break if math.isfinite(y_break) else float(np.interp(delta_g, delta, mean))
         colour = colours[chi]
@@ -247,6 +255,9 @@ def figure_free_area(runs, breakpoints, colours, out_dir, formats):
             x = np.array([delta_g, delta[-1]])
             ax.plot(x, s_g + slope_r * (x - delta_g), "-", lw=0.8, color=colour)
         ax.plot(delta_g, s_g, "+", ms=14, mew=2, color=colour, zorder=5)
+        if math.isfinite(g_lo) and math.isfinite(g_hi):  # bootstrap over seeds, 16-84%
+            ax.errorbar([delta_g], [s_g], xerr=[[max(0.0, delta_g - g_lo)], [max(0.0, g_hi - delta_g)]],
+                        fmt="none", ecolor=colour, elinewidth=1.5, capsize=4, zorder=5)
     # Generic legend entries for the breakpoint marker and the fit lines.
     handles += [Line2D([], [], ls="none", marker="+", ms=10, mew=2, color="0.3"),
                 Line2D([], [], lw=0.8, color="0.3")]
@@ -260,6 +271,21 @@ def figure_free_area(runs, breakpoints, colours, out_dir, formats):
         ax.text(0.5, 0.5, "no finite S_f values", transform=ax.transAxes,
                 ha="center", va="center")
     return save(fig, out_dir, "fig5_free_area", formats)
+
+
+def figure_fragments(runs, colours, out_dir, formats):
+    """Beyond the paper: pieces of the final contact network (>= min_cluster powders)."""
+    if not runs or "fragments_min_cluster" not in runs[0]:
+        return []
+    stats = seed_statistics(runs, "fragments_min_cluster")
+    fig, ax = plt.subplots(figsize=(6.4, 4.8), layout="constrained")
+    handles = plot_per_chi(ax, stats, colours)
+    ax.set_xlabel(r"$\Delta$ [%]")
+    ax.set_ylabel("fragments after fracture [-]")
+    ax.set_title("Fragments (pieces of >= min_cluster powders) versus $\\Delta$")
+    if stats:
+        ax.legend(handles=handles, loc="best", fontsize="small")
+    return save(fig, out_dir, "fig_fragments", formats)
 
 
 def load_image(path, max_pixels=600):
@@ -360,6 +386,7 @@ def main(argv=None):
     written = []
     written += figure_fractal_dimension(runs, colours, out_dir, args.formats)
     written += figure_free_area(runs, breakpoints, colours, out_dir, args.formats)
+    written += figure_fragments(runs, colours, out_dir, args.formats)
     written += figure_crack_maps(runs, args.sweep_dir, out_dir)
     for path in written:
         print(path)

@@ -1,25 +1,29 @@
 #!/usr/bin/env bash
 # The fidelity screening (docs/fidelity.md): the 8 design points of
-# docs/fidelity/screening/cfg*.toml, one seed at a time over all points (a stopped
-# screening still has whole designs), then the tables with every seed.
+# docs/fidelity/screening/cfg*.toml, in passes over chi groups and seeds (a stopped
+# screening still has whole designs for what it finished), then the tables.
 # Resumable: run it again and only the missing runs are made.
-#   tools/screening.sh [SEEDS...]        (default 1 2 3)
+#   tools/screening.sh                 chi 1 and 5 for seeds 1, 2, 3; then chi 3
+#   CHI_GROUPS="1.0,5.0" SEEDS="1" tools/screening.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exe=${CRUMBLE_EXE:-build/release/crumble}
 src=docs/fidelity/screening
-seeds=("${@:-1 2 3}")
-[ $# -gt 0 ] || seeds=(1 2 3)
+read -r -a groups <<< "${CHI_GROUPS:-1.0,5.0 3.0}"
+read -r -a seeds <<< "${SEEDS:-1 2 3}"
 mkdir -p runs/screening
-for s in "${seeds[@]}"; do
-  for f in "$src"/cfg*.toml; do
-    n=$(basename "$f" .toml)
-    tmp=runs/screening/.${n}_seed$s.toml
-    sed -e "s|^base = \"base.toml\"|base = \"$PWD/$src/base.toml\"|" \
-        -e "s|^out = .*|out = \"$PWD/runs/screening/$n\"|" \
-        -e "s|^seeds = .*|seeds = [$s]|" "$f" > "$tmp"
-    echo "== $(date +%T) $n seed $s"
-    "$exe" sweep "$tmp" --no-figures > "runs/screening/$n.seed$s.log" 2>&1 || echo "   (some runs failed: runs/screening/$n.seed$s.log)"
+for g in "${groups[@]}"; do
+  for s in "${seeds[@]}"; do
+    for f in "$src"/cfg*.toml; do
+      n=$(basename "$f" .toml)
+      tmp=runs/screening/.${n}_chi${g//,/_}_seed$s.toml
+      sed -e "s|^base = \"base.toml\"|base = \"$PWD/$src/base.toml\"|" \
+          -e "s|^out = .*|out = \"$PWD/runs/screening/$n\"|" \
+          -e "s|^chi = .*|chi = [$g]|" \
+          -e "s|^seeds = .*|seeds = [$s]|" "$f" > "$tmp"
+      echo "== $(date +%T) $n chi $g seed $s"
+      "$exe" sweep "$tmp" --no-figures >> "runs/screening/$n.log" 2>&1 || echo "   (some runs failed: runs/screening/$n.log)"
+    done
   done
 done
 for f in "$src"/cfg*.toml; do

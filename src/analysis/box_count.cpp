@@ -177,16 +177,51 @@ BoxCountResult box_count(std::span<const double> x, std::span<const double> y, s
     res.counts.push_back(count_prepared(p, d, o.periodic_x, c));
   }
 
-  // Fit window: contiguous in the ascending sizes.
-  const double smax = o.fit_max_fraction * std::min(w, d.height()) * (1 + 1e-9);
+  // Centre counts for the occupancy cut (points: the same counts).
+  Prepared centres = p;
+  centres.r.clear();
+  for (std::size_t i = 0; i < cols.size(); ++i)
+    res.centre_counts.push_back(p.r.empty() ? res.counts[i] : count_prepared(centres, d, o.periodic_x, cols[i]));
+
+  // Fit window: contiguous in the ascending sizes (occupancy falls as s shrinks).
+  // The set's own extent (centres +- radii): a set smaller than the domain saturates
+  // at boxes of its own size.
+  double bx0 = 1e300, bx1 = -1e300, by0 = 1e300, by1 = -1e300;
+  for (std::size_t i = 0; i < p.x.size(); ++i) {
+    const double r = p.r.empty() ? 0.0 : p.r[i];
+    bx0 = std::min(bx0, p.x[i] - r), bx1 = std::max(bx1, p.x[i] + r);
+    by0 = std::min(by0, p.y[i] - r), by1 = std::max(by1, p.y[i] + r);
+  }
+  double ex = bx1 - bx0;
+  if (o.periodic_x && !p.x.empty()) {
+    // Wrapped in x: the shortest arc holding every centre, W minus the widest empty gap.
+    std::vector<double> xs = p.x;
+    std::sort(xs.begin(), xs.end());
+    double gap = xs.front() + w - xs.back(), rmax = 0;
+    for (std::size_t i = 1; i < xs.size(); ++i) gap = std::max(gap, xs[i] - xs[i - 1]);
+    for (double r : p.r) rmax = std::max(rmax, r);
+    ex = std::min(ex, w - gap + 2 * rmax);
+  }
+  res.extent = std::min({w, d.height(), std::max(ex, by1 - by0)});
+  const double smax = o.fit_max_fraction * res.extent * (1 + 1e-9);
   const double smin = o.fit_min_size * (1 - 1e-9);
-  std::size_t first = res.sizes.size(), last = 0;
-  for (std::size_t i = 0; i < res.sizes.size(); ++i)
-    if (res.sizes[i] <= smax && res.sizes[i] >= smin) first = std::min(first, i), last = std::max(last, i);
-  if (first >= res.sizes.size() || last < first + 1)
-    throw std::invalid_argument("box_count: the fit window holds fewer than two box sizes (min size " +
-                                std::to_string(res.min_size) + ", domain " + std::to_string(w) + " x " +
-                                std::to_string(d.height()) + ")");
+  const double npts = static_cast<double>(p.x.size());
+  std::size_t first = res.sizes.size(), last = 0, below_max = 0;
+  for (std::size_t i = 0; i < res.sizes.size(); ++i) {
+    if (res.sizes[i] > smax) continue;
+    below_max = i + 1;
+    const bool occupied = o.min_occupancy <= 0 || npts >= o.min_occupancy * static_cast<double>(res.centre_counts[i]);
+    if (res.sizes[i] >= smin && occupied) first = std::min(first, i), last = std::max(last, i);
+  }
+  if (first >= res.sizes.size() || last < first + 2) {
+    if (below_max < 2)
+      throw std::invalid_argument("box_count: the fit window holds fewer than two box sizes (min size " +
+                                  std::to_string(res.min_size) + ", domain " + std::to_string(w) + " x " +
+                                  std::to_string(d.height()) + ")");
+    last = below_max - 1;
+    first = last >= 2 ? last - 2 : 0;
+    res.window_relaxed = true;
+  }
   res.fit_first = first, res.fit_last = last;
 
   std::vector<double> lx, ly;

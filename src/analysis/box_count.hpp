@@ -13,10 +13,24 @@
 // (one box column: the sample size) to floor(W / min_size), sizes_per_octave per factor of
 // two, duplicates removed. min_size defaults to the mean disc diameter, or for bare
 // points the median nearest-neighbour distance (one diameter for touching powders).
-// Fit window (default): every size with s <= fit_max_fraction * min(W, H)
-// (fit_max_fraction = 0.5; larger boxes see N saturate towards 1) and
-// s >= fit_min_size (default 0: no lower cut, all the small sizes). Coincident
-// points or zero radii give no length scale: min_size then falls back to W / 64.
+// Fit window, chosen from the data: sizes with
+//   s <= fit_max_fraction * extent      (finite-size end: fit_max_fraction = 0.5;
+//                                        larger boxes see N saturate towards 1; extent
+//                                        = min(W, H, the larger side of the set's
+//                                        bounding box)), and
+//   n / N_c(s) >= min_occupancy         (saturated end: N_c counts the boxes holding a
+//                                        centre; below that occupancy most boxes hold a
+//                                        point or two and the slope falls towards 0; for
+//                                        discs the same cut keeps boxes several discs
+//                                        wide, where disc thickness no longer adds to
+//                                        N), and s >= fit_min_size (default 0).
+// With Poisson points the local slope at occupancy 4 is 0.93 (line) and 1.85 (filled
+// square), against 0.997 and 1.99 at 8: min_occupancy = 8 by default. (Evenly spaced
+// points, like a chain of touching powders, saturate sharply at their spacing; the cut
+// is conservative for them.) When fewer than three sizes
+// pass, the three largest sizes within the finite-size cut are used and
+// window_relaxed is set. Coincident points or zero radii give no length scale:
+// min_size then falls back to W / 64.
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -32,6 +46,7 @@ struct BoxCountOptions {
   std::vector<int> columns;       // explicit column counts n (overrides the sequence)
   double fit_max_fraction = 0.5;  // fit boxes with s <= this * min(W, H)
   double fit_min_size = 0;        // fit boxes with s >= this; 0: no lower cut
+  double min_occupancy = 8;       // fit boxes with (centres) / (boxes holding a centre) >= this; 0: off
 };
 
 struct BoxCountResult {
@@ -42,7 +57,10 @@ struct BoxCountResult {
   std::vector<int> columns;      // n for each size
   std::vector<int> rows;         // m for each size
   std::vector<std::size_t> counts;  // N(s)
+  std::vector<std::size_t> centre_counts;  // N_c(s): boxes holding a centre (= counts for points)
   std::size_t fit_first = 0, fit_last = 0;  // fit window: indices into sizes, inclusive
+  bool window_relaxed = false;   // too few sizes passed the cuts: the three largest used
+  double extent = 0;             // the finite-size scale (see above)
   double min_size = 0;           // the smallest size asked for (given or default)
 };
 

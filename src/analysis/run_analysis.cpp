@@ -97,7 +97,9 @@ std::vector<std::pair<std::string, std::string>> RunAnalysis::json_items() const
     fit.integer("first", static_cast<std::int64_t>(boxes.fit_first))
         .integer("last", static_cast<std::int64_t>(boxes.fit_last))
         .num("min_size", boxes.sizes[boxes.fit_first])
-        .num("max_size", boxes.sizes[boxes.fit_last]);
+        .num("max_size", boxes.sizes[boxes.fit_last])
+        .raw("relaxed", boxes.window_relaxed ? "true" : "false")
+        .num("extent", boxes.extent);
     j.emplace_back("box_sizes", json_array(boxes.sizes));
     j.emplace_back("box_counts", json_array(counts));
     j.emplace_back("fractal_fit_window", fit.text());

@@ -145,10 +145,12 @@ int boxcount_command(const std::string& csv, const std::string& domain, bool per
     for (double s : r.sizes) sizes.push_back(num(s));
     fmt::print(
         "{{\"fractal_dimension\": {}, \"r2\": {}, \"box_sizes\": [{}], \"counts\": [{}], \"columns\": [{}], "
-        "\"fit_window\": {{\"first\": {}, \"last\": {}, \"min_size\": {}, \"max_size\": {}}}, \"min_size\": {}, "
+        "\"centre_counts\": [{}], \"fit_window\": {{\"first\": {}, \"last\": {}, \"min_size\": {}, \"max_size\": {}, "
+        "\"relaxed\": {}, \"extent\": {}}}, \"min_size\": {}, "
         "\"points\": {}, \"discs\": {}, \"domain\": [{}, {}, {}, {}], \"periodic_x\": {}}}\n",
         num(r.fractal_dimension), num(r.r2), fmt::join(sizes, ", "), fmt::join(r.counts, ", "),
-        fmt::join(r.columns, ", "), r.fit_first, r.fit_last, num(r.sizes[r.fit_first]), num(r.sizes[r.fit_last]),
+        fmt::join(r.columns, ", "), fmt::join(r.centre_counts, ", "), r.fit_first, r.fit_last,
+        num(r.sizes[r.fit_first]), num(r.sizes[r.fit_last]), r.window_relaxed ? "true" : "false", num(r.extent),
         num(r.min_size), p.x.size(), p.r.empty() ? "false" : "true", num(d.x0), num(d.x1), num(d.y0), num(d.y1),
         periodic_x ? "true" : "false");
     return 0;

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <random>
 #include <set>
 #include <sstream>
 
@@ -161,7 +162,6 @@ void write_sweep_tables(const SweepPlan& plan) {
   csv << "chi,delta,seed,run_dir,status";
   for (const auto& k : keys) csv << "," << k;
   csv << "\n";
-  std::map<double, std::map<double, std::vector<double>>> sf;  // chi -> delta -> S_f per seed
   for (const auto& pt : plan.points) {
     const fs::path sum = fs::path(plan.out) / pt.name / "summary.json";
     std::string text;
@@ -174,27 +174,101 @@ void write_sweep_tables(const SweepPlan& plan) {
     csv << fmt::format("{},{},{},{},{}", pt.chi, pt.delta, pt.seed, pt.name, text.empty() ? "failed" : "done");
     for (const auto& k : keys) csv << "," << (text.empty() ? "" : json_value(text, k));
     csv << "\n";
-    const std::string v = text.empty() ? "" : json_value(text, "free_area_fraction");
-    if (!v.empty()) sf[pt.chi][pt.delta].push_back(std::stod(v));
   }
+  // Per (chi, Delta): mean and sample standard deviation over the seeds.
+  const std::vector<std::string> stat_keys = {"fractal_dimension", "free_area_fraction", "six_contact_fraction",
+                                              "mean_coordination", "crack_powders",       "crack_clusters",
+                                              "fragments_min_cluster", "largest_fragment_fraction"};
+  std::map<std::pair<double, double>, std::map<std::string, std::vector<double>>> vals;
+  for (const auto& pt : plan.points) {
+    const fs::path sum = fs::path(plan.out) / pt.name / "summary.json";
+    if (!fs::exists(sum)) continue;
+    std::ifstream in(sum);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    auto& v = vals[{pt.chi, pt.delta}];
+    for (const auto& k : stat_keys) {
+      const std::string x = json_value(text, k);
+      if (!x.empty() && x != "NaN" && x != "nan") v[k].push_back(std::stod(x));
+    }
+  }
+  std::ofstream sm(fs::path(plan.out) / "summary.csv");
+  sm << "chi,delta";
+  for (const auto& k : stat_keys) sm << "," << k << "_n," << k << "_mean," << k << "_sd";
+  sm << "\n";
+  for (const auto& [key, v] : vals) {
+    sm << fmt::format("{},{}", key.first, key.second);
+    for (const auto& k : stat_keys) {
+      const auto it = v.find(k);
+      const std::vector<double> empty;
+      const auto& xs = it == v.end() ? empty : it->second;
+      const MeanSd m = mean_sd(xs);
+      sm << fmt::format(",{},{},{}", xs.size(), xs.empty() ? "" : fmt::format("{:.8g}", m.mean),
+                        xs.size() < 2 ? "" : fmt::format("{:.8g}", m.sd));
+    }
+    sm << "\n";
+  }
+
+  // Delta_g per chi: the two-segment fit of the seed-mean S_f against Delta, and its
+  // spread by a bootstrap over seeds (each Delta's seeds resampled with replacement).
+  std::map<double, std::map<double, std::vector<double>>> sf;  // chi -> delta -> S_f per seed
+  for (const auto& [key, v] : vals)
+    if (const auto it = v.find("free_area_fraction"); it != v.end() && !it->second.empty())
+      sf[key.first][key.second] = it->second;
   std::ofstream bp(fs::path(plan.out) / "breakpoints.csv");
-  bp << "chi,delta_g,slope_left,slope_right,rms,points,y_break\n";
+  bp << "chi,delta_g,slope_left,slope_right,rms,points,y_break,delta_g_boot_mean,delta_g_boot_sd,delta_g_p16,"
+        "delta_g_p84,boot_samples\n";
   for (const auto& [chi, byd] : sf) {
     std::vector<double> x, y;
-    for (const auto& [d, vals] : byd) {
+    for (const auto& [d, v] : byd) {
       x.push_back(d);
-      double m = 0;
-      for (double v : vals) m += v;
-      y.push_back(m / static_cast<double>(vals.size()));
+      y.push_back(mean_sd(v).mean);
     }
-    if (x.size() >= 4) {
-      const auto f = fit_breakpoint(x, y);
-      bp << fmt::format("{},{},{},{},{},{},{}\n", chi, f.breakpoint, f.slope_left, f.slope_right, f.rms, x.size(),
-                        f.y_break);
-    } else {
-      bp << fmt::format("{},,,,,{},\n", chi, x.size());
+    if (x.size() < 4) {
+      bp << fmt::format("{},,,,,{},,,,,,\n", chi, x.size());
+      continue;
     }
+    const auto f = fit_breakpoint(x, y);
+    const auto boot = bootstrap_breakpoint(byd, 1000, 12345);
+    const MeanSd b = mean_sd(boot);
+    std::vector<double> sorted = boot;
+    std::sort(sorted.begin(), sorted.end());
+    auto pct = [&](double q) { return sorted[static_cast<std::size_t>(q * static_cast<double>(sorted.size() - 1))]; };
+    bp << fmt::format("{},{},{},{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{}\n", chi, f.breakpoint, f.slope_left,
+                      f.slope_right, f.rms, x.size(), f.y_break, b.mean, b.sd, pct(0.16), pct(0.84), boot.size());
   }
+}
+
+MeanSd mean_sd(const std::vector<double>& v) {
+  MeanSd r;
+  if (v.empty()) return r;
+  for (double x : v) r.mean += x;
+  r.mean /= static_cast<double>(v.size());
+  if (v.size() < 2) return r;
+  double ss = 0;
+  for (double x : v) ss += (x - r.mean) * (x - r.mean);
+  r.sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  return r;
+}
+
+std::vector<double> bootstrap_breakpoint(const std::map<double, std::vector<double>>& by_delta, int samples,
+                                         std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<double> out;
+  std::vector<double> x, y;
+  for (const auto& [d, v] : by_delta) x.push_back(d);
+  for (int b = 0; b < samples; ++b) {
+    y.clear();
+    for (const auto& [d, v] : by_delta) {
+      std::uniform_int_distribution<std::size_t> pick(0, v.size() - 1);
+      double m = 0;
+      for (std::size_t k = 0; k < v.size(); ++k) m += v[pick(rng)];
+      y.push_back(m / static_cast<double>(v.size()));
+    }
+    out.push_back(fit_breakpoint(x, y).breakpoint);
+  }
+  return out;
 }
 
 }  // namespace crumble

@@ -2,6 +2,8 @@
 // A sweep: a grid over chi, Delta and seeds on top of a base run config. Each grid
 // point is one `crumble run` in its own directory; finished runs are kept, interrupted
 // ones resume from their checkpoints.
+#include <cstdint>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -30,7 +32,18 @@ SweepPlan load_sweep(const std::string& path, const std::string& out_override);
 std::vector<std::string> run_arguments(const SweepPlan& plan, const SweepPoint& pt, const std::string& exe);
 // Runs one point as a child process (stdout/stderr to <run>.console.txt); returns its exit code.
 int run_point(const SweepPlan& plan, const SweepPoint& pt, const std::string& exe);
-// sweep.csv (one row per run) and breakpoints.csv (Delta_g per chi from S_f(Delta)).
+// sweep.csv (one row per run), summary.csv (mean and sample standard deviation over
+// the seeds of each chi, Delta) and breakpoints.csv (Delta_g per chi from the seed-mean
+// S_f(Delta), with a bootstrap over seeds: mean, sd, 16th and 84th percentiles).
 void write_sweep_tables(const SweepPlan& plan);
+
+struct MeanSd {
+  double mean = 0, sd = 0;  // sd: sample standard deviation (n - 1), 0 below two values
+};
+MeanSd mean_sd(const std::vector<double>& v);
+// Breakpoints of `samples` bootstrap resamples: at each Delta its seeds' values drawn
+// with replacement, the fit made on their means. Reproducible from `seed`.
+std::vector<double> bootstrap_breakpoint(const std::map<double, std::vector<double>>& by_delta, int samples,
+                                         std::uint64_t seed);
 
 }  // namespace crumble

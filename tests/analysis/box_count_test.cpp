@@ -6,12 +6,22 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <cstdint>
 #include <vector>
 
 namespace crumble {
 namespace {
 
 const Domain unit{0, 1, 0, 1};
+
+// Uniform random numbers in [0, 1) from a fixed seed (a small LCG: the same sets everywhere).
+struct Rng {
+  std::uint64_t s;
+  double operator()() {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(s >> 11) * 0x1.0p-53;
+  }
+};
 
 // Centres of the cells kept by a Sierpinski carpet of the given level in [0, 1]^2.
 void carpet(int level, std::vector<double>& x, std::vector<double>& y) {
@@ -81,7 +91,12 @@ TEST(AnalysisBoxCount, BoxesTileTheDomainAndFitWindowStopsAtHalfTheDomain) {
     }
   }
   EXPECT_EQ(r.columns.back(), 1);  // the largest box is the sample width
-  EXPECT_EQ(r.fit_first, 0u);
+  // The window starts at the first size whose boxes hold 8 centres on average.
+  const double n = static_cast<double>(x.size());
+  EXPECT_GE(n, 8.0 * r.centre_counts[r.fit_first]);
+  if (r.fit_first > 0) {
+    EXPECT_LT(n, 8.0 * r.centre_counts[r.fit_first - 1]);
+  }
   EXPECT_LE(r.sizes[r.fit_last], 0.5 * 1.5 + 1e-12);
   ASSERT_LT(r.fit_last + 1, r.sizes.size());
   EXPECT_GT(r.sizes[r.fit_last + 1], 0.5 * 1.5);
@@ -103,6 +118,7 @@ TEST(AnalysisBoxCount, PeriodicWrapDoesNotSplitACrack) {
   BoxCountOptions o;
   o.periodic_x = true;
   o.columns = {1, 2, 4, 8, 16, 32, 64, 128};
+  o.min_occupancy = 0;  // every size below half the set's extent: the wrap alone is tested
   const auto a = box_count(xa, y, r, unit, o);
   const auto b = box_count(xb, y, r, unit, o);
   ASSERT_EQ(a.counts.size(), 8u);
@@ -174,6 +190,98 @@ TEST(AnalysisBoxCount, FortyThousandDiscsWellUnderASecond) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count(), 0.5);
   EXPECT_NEAR(pts.min_size, 1.0, 1e-9);
   EXPECT_NEAR(pts.fractal_dimension, 2.0, 0.02);
+}
+
+
+// Known dimensions at several point densities, with the window chosen from the data.
+TEST(AnalysisBoxCount, RandomPointsOnALineAtSeveralDensities) {
+  for (int n : {300, 3000, 30000}) {
+    Rng u{7};
+    std::vector<double> x, y;
+    for (int i = 0; i < n; ++i) {
+      const double t = u();
+      x.push_back(0.05 + 0.9 * t);
+      y.push_back(0.1 + 0.7 * t);
+    }
+    const auto r = box_count(x, y, {}, unit);
+    EXPECT_FALSE(r.window_relaxed) << n;
+    EXPECT_NEAR(r.fractal_dimension, 1.0, 0.06) << n << " points";
+    EXPECT_GE(r.sizes[r.fit_last] / r.sizes[r.fit_first], 8.0) << n;  // at least 0.9 decades
+  }
+}
+
+TEST(AnalysisBoxCount, RandomPointsOnACircleAtSeveralDensities) {
+  for (int n : {500, 5000, 50000}) {
+    Rng u{11};
+    std::vector<double> x, y;
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * M_PI * u();
+      x.push_back(0.5 + 0.4 * std::cos(a));
+      y.push_back(0.5 + 0.4 * std::sin(a));
+    }
+    EXPECT_NEAR(box_count(x, y, {}, unit).fractal_dimension, 1.0, 0.06) << n << " points";
+  }
+}
+
+TEST(AnalysisBoxCount, RandomPointsFillingASquareAtSeveralDensities) {
+  for (int n : {1000, 10000, 100000}) {
+    Rng u{3};
+    std::vector<double> x, y;
+    for (int i = 0; i < n; ++i) x.push_back(u()), y.push_back(u());
+    EXPECT_NEAR(box_count(x, y, {}, unit).fractal_dimension, 2.0, 0.1) << n << " points";
+  }
+}
+
+TEST(AnalysisBoxCount, SierpinskiTriangleByChaosGameAtSeveralDensities) {
+  const double vx[3] = {0.0, 1.0, 0.5}, vy[3] = {0.0, 0.0, 0.8660254037844386};
+  for (int n : {3000, 30000, 300000}) {
+    Rng u{5};
+    std::vector<double> x, y;
+    double px = 0.3, py = 0.3;
+    for (int i = 0; i < n + 50; ++i) {
+      const int k = std::min(2, static_cast<int>(3 * u()));
+      px = 0.5 * (px + vx[k]), py = 0.5 * (py + vy[k]);
+      if (i >= 50) x.push_back(px), y.push_back(py);
+    }
+    EXPECT_NEAR(box_count(x, y, {}, unit).fractal_dimension, std::log(3.0) / std::log(2.0), 0.08) << n << " points";
+  }
+}
+
+TEST(AnalysisBoxCount, RandomLineAcrossThePeriodicBoundary) {
+  // A horizontal-ish line crossing x = 1 wrapped into the box; periodic counting sees one line.
+  Rng u{9};
+  std::vector<double> x, y;
+  for (int i = 0; i < 5000; ++i) {
+    const double t = u();
+    x.push_back(std::fmod(0.6 + t, 1.0));
+    y.push_back(0.2 + 0.3 * t);
+  }
+  BoxCountOptions o;
+  o.periodic_x = true;
+  EXPECT_NEAR(box_count(x, y, {}, unit, o).fractal_dimension, 1.0, 0.06);
+}
+
+TEST(AnalysisBoxCount, CracksOfTouchingDiscs) {
+  // A straight chain of touching discs across a periodic sample 200 diameters wide: the
+  // occupancy cut keeps boxes several discs wide, where the chain's thickness adds
+  // little; a sample filled with touching discs counts as a filled region.
+  const double d = 1.0 / 200, a = 0.5 * d;
+  std::vector<double> x, y, r;
+  for (int i = 0; i < 200; ++i) x.push_back((i + 0.5) * d), y.push_back(0.37), r.push_back(a);
+  BoxCountOptions o;
+  o.periodic_x = true;
+  const auto line = box_count(x, y, r, unit, o);
+  EXPECT_GT(line.fractal_dimension, 0.97);
+  EXPECT_LT(line.fractal_dimension, 1.15);
+  EXPECT_GE(line.sizes[line.fit_first], 8 * d * (1 - 1e-9));
+  x.clear(), y.clear(), r.clear();
+  for (int j = 0; j < 230; ++j)
+    for (int i = 0; i < 200; ++i) {
+      const double yy = (j + 0.5) * d * 0.8660254037844386;
+      if (yy > 1 - a) continue;
+      x.push_back((i + 0.5 + 0.5 * (j % 2)) * d), y.push_back(yy), r.push_back(a);
+    }
+  EXPECT_NEAR(box_count(x, y, r, unit, o).fractal_dimension, 2.0, 0.05);
 }
 
 }  // namespace

@@ -2,11 +2,14 @@
 // runs are kept; bad sweep files are refused with the key named.
 #include <gtest/gtest.h>
 
+#include "protocol/sweep.hpp"
 #include "support/shell.hpp"
 
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
+#include <map>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -66,6 +69,14 @@ TEST(Sweep, SerialAndTwoMpiRanksGiveTheSameTable) {
   EXPECT_EQ(t.find("failed"), std::string::npos) << t;
   EXPECT_NE(t.find("chi1_delta2_seed5"), std::string::npos) << t;
   EXPECT_TRUE(fs::exists(d / "serial" / "breakpoints.csv"));
+  // summary.csv: one row per (chi, Delta) with n, mean, sd of each quantity; one seed here.
+  std::ifstream sm(d / "serial" / "summary.csv");
+  std::string head, row;
+  std::getline(sm, head);
+  EXPECT_EQ(head.rfind("chi,delta,fractal_dimension_n,fractal_dimension_mean,fractal_dimension_sd", 0), 0u) << head;
+  int rows = 0;
+  while (std::getline(sm, row)) ++rows;
+  EXPECT_EQ(rows, 4);
   const auto mpi = sh("mpirun --allow-run-as-root --oversubscribe -np 2 " + exe + " sweep " + (d / "sweep.toml").string() +
                       " --out " + (d / "mpi").string() + " --no-figures");
   ASSERT_EQ(mpi.code, 0) << mpi.out;
@@ -93,4 +104,28 @@ TEST(Sweep, FinishedRunsAreKeptAndBadKeysRefused) {
   const auto bad2 = sh(exe + " sweep " + (d / "bad2.toml").string() + " --no-figures");
   EXPECT_EQ(bad2.code, 2);
   EXPECT_NE(bad2.out.find("contact.chi"), std::string::npos) << bad2.out;
+}
+
+TEST(Sweep, MeanSdAndBootstrapOfTheBreakpoint) {
+  const auto m = crumble::mean_sd({1.0, 2.0, 3.0, 6.0});
+  EXPECT_DOUBLE_EQ(m.mean, 3.0);
+  EXPECT_NEAR(m.sd, std::sqrt(14.0 / 3.0), 1e-12);
+  EXPECT_EQ(crumble::mean_sd({4.0}).sd, 0.0);
+  // Seeds that agree: every resample gives the exact kink of y = 0.1 + 0.02 max(0, x - 1).
+  std::map<double, std::vector<double>> exact, noisy;
+  const double xs[] = {0, 0.5, 1, 1.5, 2, 3, 4, 5};
+  for (double x : xs) {
+    const double y = 0.1 + 0.02 * std::max(0.0, x - 1.0);
+    exact[x] = {y, y, y};
+    noisy[x] = {y - 0.002, y, y + 0.002};
+  }
+  const auto b = crumble::bootstrap_breakpoint(exact, 200, 1);
+  ASSERT_EQ(b.size(), 200u);
+  for (double v : b) EXPECT_NEAR(v, 1.0, 1e-9);
+  // Seeds that scatter: the kink still found on average, with a spread, the same for the same seed.
+  const auto c = crumble::bootstrap_breakpoint(noisy, 500, 7);
+  const auto cm = crumble::mean_sd(c);
+  EXPECT_NEAR(cm.mean, 1.0, 0.3);
+  EXPECT_GT(cm.sd, 0.01);
+  EXPECT_EQ(c, crumble::bootstrap_breakpoint(noisy, 500, 7));
 }
