@@ -1,0 +1,167 @@
+#!/usr/bin/python3
+"""Scores of the fidelity screening (docs/fidelity.md) against the paper's claims.
+
+Usage: /usr/bin/python3 tools/screening_report.py [RUNS_DIR] [--design DIR] [--out FILE]
+
+RUNS_DIR (default runs/screening) holds cfgN/<run>/summary.json made by
+tools/screening.sh from docs/fidelity/screening/cfgN.toml. For every design point
+it prints, as Markdown, the per-(chi, Delta) means and standard deviations over
+seeds, the scores of the paper's claims (a)-(f) and, over the 2^(7-4) design,
+each factor's main effect on each score (mean at + minus mean at -).
+"""
+import argparse
+import glob
+import json
+import math
+import os
+import re
+import statistics
+import sys
+
+CLAIMS = [
+    ("S_f(0)", "(a) S_f at Delta = 0 (hexagonal crystal: 0.093)"),
+    ("six(0)", "(a) fraction of free powders with >= 6 contacts at Delta = 0"),
+    ("D_f(0,1)", "(b) D_f at Delta = 0 and 1 (paper: 1.2-1.6)"),
+    ("D_f(3)-D_f(0)", "(c) rise of D_f from Delta = 0 to 3 (paper: towards 2.0)"),
+    ("dS(1-3)-dS(0-1)", "(d) slope change of S_f: slope over 1..3 minus slope over 0..1 (paper: > 0, kink <= 1)"),
+    ("cracks chi5", "(e) crack powders at chi = 5 (paper: fractures like chi = 1)"),
+    ("frag(3)-frag(0)", "(f) fragments (>= 7 powders) at Delta = 3 minus at Delta = 0 (crumbling)"),
+]
+
+
+def read_design(design_dir):
+    """{cfg name: {factor letter: +1/-1}, ...} and {cfg: settings} from the cfg files."""
+    signs, sets = {}, {}
+    for path in sorted(glob.glob(os.path.join(design_dir, "cfg*.toml"))):
+        name = os.path.splitext(os.path.basename(path))[0]
+        text = open(path).read()
+        m = re.search(r"#\s+((?:[A-G][+-]\s*)+)", text)
+        signs[name] = {t[0]: (1 if t[1] == "+" else -1) for t in m.group(1).split()} if m else {}
+        sets[name] = re.findall(r'^"([^"]+)"\s*=\s*(.+)$', text, re.M)
+    return signs, sets
+
+
+def read_runs(cfg_dir):
+    """{(chi, delta): [summary dicts over seeds]}."""
+    out = {}
+    for path in glob.glob(os.path.join(cfg_dir, "chi*_delta*_seed*", "summary.json")):
+        m = re.search(r"chi([\d.]+)_delta([\d.]+)_seed(\d+)", path)
+        with open(path) as f:
+            j = json.load(f)
+        out.setdefault((float(m.group(1)), float(m.group(2))), []).append(j)
+    return out
+
+
+def num(j, k):
+    v = j.get(k)
+    return float(v) if isinstance(v, (int, float)) and math.isfinite(v) else math.nan
+
+
+def vals(runs, chi, delta, k):
+    return [x for x in (num(j, k) for j in runs.get((chi, delta), [])) if math.isfinite(x)]
+
+
+def mean(v):
+    return statistics.fmean(v) if v else math.nan
+
+
+def ms(v):
+    if not v:
+        return "-"
+    if len(v) == 1:
+        return f"{v[0]:.3g}"
+    return f"{statistics.fmean(v):.3g} ± {statistics.stdev(v):.2g}"
+
+
+def scores(runs, chis):
+    """Claim scores pooled over chis (and seeds); each a (mean, list of per-seed values)."""
+    def pooled(delta, k, cs=chis):
+        return [x for c in cs for x in vals(runs, c, delta, k)]
+    s = {}
+    s["S_f(0)"] = pooled(0.0, "free_area_fraction")
+    s["six(0)"] = pooled(0.0, "six_contact_fraction")
+    s["D_f(0,1)"] = pooled(0.0, "fractal_dimension") + pooled(1.0, "fractal_dimension")
+    d = []
+    for c in chis:
+        a, b = vals(runs, c, 0.0, "fractal_dimension"), vals(runs, c, 3.0, "fractal_dimension")
+        if a and b:
+            d.append(mean(b) - mean(a))
+    s["D_f(3)-D_f(0)"] = d
+    k = []
+    for c in chis:
+        s0, s1, s3 = (mean(vals(runs, c, x, "free_area_fraction")) for x in (0.0, 1.0, 3.0))
+        if all(math.isfinite(v) for v in (s0, s1, s3)):
+            k.append((s3 - s1) / 2.0 - (s1 - s0))
+    s["dS(1-3)-dS(0-1)"] = k
+    s["cracks chi5"] = [x for x in vals(runs, 5.0, 0.0, "crack_powders") + vals(runs, 5.0, 1.0, "crack_powders")
+                        + vals(runs, 5.0, 3.0, "crack_powders")]
+    f = []
+    for c in chis:
+        a, b = vals(runs, c, 0.0, "fragments_min_cluster"), vals(runs, c, 3.0, "fragments_min_cluster")
+        if a and b:
+            f.append(mean(b) - mean(a))
+    s["frag(3)-frag(0)"] = f
+    return s
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser()
+    ap.add_argument("runs_dir", nargs="?", default="runs/screening")
+    ap.add_argument("--design", default="docs/fidelity/screening")
+    ap.add_argument("--out", default="-")
+    a = ap.parse_args(argv)
+    signs, sets = read_design(a.design)
+    lines = []
+    all_scores = {}
+    for cfg in sorted(signs, key=lambda n: int(n[3:])):
+        runs = read_runs(os.path.join(a.runs_dir, cfg))
+        if not runs:
+            continue
+        chis = sorted({c for c, _ in runs})
+        seeds = sorted({len(v) for v in runs.values()})
+        lines.append(f"### {cfg}: " + " ".join(f"{f}{'+' if s > 0 else '-'}" for f, s in sorted(signs[cfg].items())))
+        lines.append("")
+        lines.append("settings: " + ", ".join(f"`{k} = {v.strip()}`" for k, v in sets[cfg]))
+        lines.append(f"; seeds per point: {seeds}")
+        lines.append("")
+        lines.append("| chi | Delta | D_f | S_f | >= 6 contacts | crack powders | fragments >= 7 | largest piece |")
+        lines.append("| --- | --- | --- | --- | --- | --- | --- | --- |")
+        for (c, d) in sorted(runs):
+            r = lambda k: ms(vals(runs, c, d, k))
+            lines.append(f"| {c:g} | {d:g} | {r('fractal_dimension')} | {r('free_area_fraction')} | "
+                         f"{r('six_contact_fraction')} | {r('crack_powders')} | {r('fragments_min_cluster')} | "
+                         f"{r('largest_fragment_fraction')} |")
+        lines.append("")
+        all_scores[cfg] = scores(runs, chis)
+    # Scores table and main effects.
+    lines.append("### Claims scored per design point (mean ± sd over what each pools)")
+    lines.append("")
+    lines.append("| point | " + " | ".join(c for c, _ in CLAIMS) + " |")
+    lines.append("| --- | " + " | ".join("---" for _ in CLAIMS) + " |")
+    for cfg, sc in all_scores.items():
+        lines.append(f"| {cfg} | " + " | ".join(ms(sc[c]) for c, _ in CLAIMS) + " |")
+    lines.append("")
+    lines.append("### Main effects (mean over the points at + minus at -; each aliased with two-factor interactions)")
+    lines.append("")
+    lines.append("| factor | " + " | ".join(c for c, _ in CLAIMS) + " |")
+    lines.append("| --- | " + " | ".join("---" for _ in CLAIMS) + " |")
+    for f in "ABCDEFG":
+        row = []
+        for c, _ in CLAIMS:
+            plus = [mean(all_scores[k][c]) for k in all_scores if signs[k].get(f) == 1 and all_scores[k][c]]
+            minus = [mean(all_scores[k][c]) for k in all_scores if signs[k].get(f) == -1 and all_scores[k][c]]
+            row.append(f"{mean(plus) - mean(minus):+.3g}" if plus and minus else "-")
+        lines.append(f"| {f} | " + " | ".join(row) + " |")
+    lines.append("")
+    lines.append("Claims: " + "; ".join(f"**{c}** {t}" for c, t in CLAIMS) + ".")
+    text = "\n".join(lines) + "\n"
+    if a.out == "-":
+        sys.stdout.write(text)
+    else:
+        with open(a.out, "w") as f:
+            f.write(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
