@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(crumble_bench_kernel bench_kernel.cpp)
 target_link_libraries(crumble_bench_kernel PRIVATE crumble_lib benchmark::benchmark)
+add_executable(crumble_dt_study dt_study.cpp)
+target_link_libraries(crumble_dt_study PRIVATE crumble_lib)
