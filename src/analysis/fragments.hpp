@@ -1,7 +1,9 @@
 #pragma once
-// Fragments after fracture (beyond the paper): the connected pieces of the contact
-// network at the end, the direct measure of crumbling. A piece is a set of powders
-// joined by touching contacts; a powder touching nothing is a piece of one.
+// Fragments after fracture (beyond the paper): the connected pieces of a contact
+// network, the direct measure of crumbling. A piece is a set of powders joined by
+// contacts; a powder touching nothing is a piece of one. run_analysis passes the
+// unbroken network: the contacts of the start of fracture that still touch at its end
+// (plus those inside the boundary layers).
 #include <cstddef>
 #include <cstdint>
 #include <span>

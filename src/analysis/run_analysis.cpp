@@ -32,7 +32,17 @@ RunAnalysis analyze_fracture(const Particles& p, const Box& box,
     fin.push_back({a, b});
   }
   r.cracks = find_cracks(std::span<const std::int64_t>(p.id), ini, fin, CrackOptions{o.lost_contacts, o.min_cluster});
-  r.fragments = find_fragments(std::span<const std::int64_t>(p.id), fin);
+  {
+    // Fragments: pieces held together by the contacts that never broke (initial and
+    // still touching); contacts formed during the shear do not heal a crack here.
+    std::vector<std::pair<std::int64_t, std::int64_t>> kept;
+    std::set_intersection(initial.begin(), initial.end(), final_contacts.begin(), final_contacts.end(),
+                          std::back_inserter(kept));
+    std::vector<ContactPair> unbroken;
+    for (const auto& [a, b] : kept) unbroken.push_back({a, b});
+    for (const auto& [a, b] : layer_contacts(p, box)) unbroken.push_back({a, b});
+    r.fragments = find_fragments(std::span<const std::int64_t>(p.id), unbroken);
+  }
   r.min_cluster = static_cast<std::size_t>(o.min_cluster);
 
   // Domain: the box width (periodic) and the packing's height.
