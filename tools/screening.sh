@@ -5,6 +5,7 @@
 # Resumable: run it again and only the missing runs are made.
 #   tools/screening.sh                 chi 1 and 5 for seeds 1, 2, 3; then chi 3
 #   CHI_GROUPS="1.0,5.0" SEEDS="1" tools/screening.sh
+#   POINTS=docs/fidelity/screening/chosen.toml tools/screening.sh   (the confirmation point)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exe=${CRUMBLE_EXE:-build/release/crumble}
@@ -14,7 +15,7 @@ read -r -a seeds <<< "${SEEDS:-1 2 3}"
 mkdir -p runs/screening
 for g in "${groups[@]}"; do
   for s in "${seeds[@]}"; do
-    for f in "$src"/cfg*.toml; do
+    for f in ${POINTS:-"$src"/cfg*.toml}; do
       n=$(basename "$f" .toml)
       tmp=runs/screening/.${n}_chi${g//,/_}_seed$s.toml
       sed -e "s|^base = \"base.toml\"|base = \"$PWD/$src/base.toml\"|" \
@@ -26,7 +27,7 @@ for g in "${groups[@]}"; do
     done
   done
 done
-for f in "$src"/cfg*.toml; do
+for f in "$src"/cfg*.toml "$src"/chosen.toml; do
   "$exe" sweep "$f" --no-figures > /dev/null 2>&1 || true
 done
 echo "== $(date +%T) done: runs/screening/cfg*/sweep.csv"

@@ -32,10 +32,12 @@ CLAIMS = [
 def read_design(design_dir):
     """{cfg name: {factor letter: +1/-1}, ...} and {cfg: settings} from the cfg files."""
     signs, sets = {}, {}
-    for path in sorted(glob.glob(os.path.join(design_dir, "cfg*.toml"))):
+    for path in sorted(glob.glob(os.path.join(design_dir, "cfg*.toml"))) + [os.path.join(design_dir, "chosen.toml")]:
+        if not os.path.isfile(path):
+            continue
         name = os.path.splitext(os.path.basename(path))[0]
         text = open(path).read()
-        m = re.search(r"#\s+((?:[A-G][+-]\s*)+)", text)
+        m = re.search(r"#\s+((?:[A-G][+-]\s*){7})", text)
         signs[name] = {t[0]: (1 if t[1] == "+" else -1) for t in m.group(1).split()} if m else {}
         sets[name] = re.findall(r'^"([^"]+)"\s*=\s*(.+)$', text, re.M)
     return signs, sets
@@ -113,7 +115,7 @@ def main(argv=None):
     signs, sets = read_design(a.design)
     lines = []
     all_scores = {}
-    for cfg in sorted(signs, key=lambda n: int(n[3:])):
+    for cfg in sorted(signs, key=lambda n: int(n[3:]) if n[3:].isdigit() else 99):
         runs = read_runs(os.path.join(a.runs_dir, cfg))
         if not runs:
             continue
@@ -148,8 +150,9 @@ def main(argv=None):
     for f in "ABCDEFG":
         row = []
         for c, _ in CLAIMS:
-            plus = [mean(all_scores[k][c]) for k in all_scores if signs[k].get(f) == 1 and all_scores[k][c]]
-            minus = [mean(all_scores[k][c]) for k in all_scores if signs[k].get(f) == -1 and all_scores[k][c]]
+            design = [k for k in all_scores if k.startswith("cfg")]  # the confirmation point is not in the design
+            plus = [mean(all_scores[k][c]) for k in design if signs[k].get(f) == 1 and all_scores[k][c]]
+            minus = [mean(all_scores[k][c]) for k in design if signs[k].get(f) == -1 and all_scores[k][c]]
             row.append(f"{mean(plus) - mean(minus):+.3g}" if plus and minus else "-")
         lines.append(f"| {f} | " + " | ".join(row) + " |")
     lines.append("")

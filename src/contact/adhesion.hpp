@@ -11,8 +11,8 @@ namespace crumble {
 
 // Which overlaps count as "departing".
 enum class BranchRule : std::uint8_t {
-  Velocity = 0,   // dd/dt < 0 (MODEL.md default)
-  Unloading = 1,  // d below the largest overlap this contact has reached
+  Velocity = 0,   // dd/dt < 0 (MODEL.md's wording)
+  Unloading = 1,  // d below the largest overlap this contact has reached (default: docs/fidelity.md)
 };
 
 struct PaperAdhesion {

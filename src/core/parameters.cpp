@@ -41,8 +41,8 @@ std::vector<ParamSpec> make_table() {
       integer("sample.seed", "-", "1", 0, 9.0e18, "random seed (radii, jitter)"),
       real("sample.spacing", "-", "1.1", 1.0, 10.0, "grid pitch over the largest possible diameter (> 1: no contacts)",
            true),
-      choice("sample.lattice", "\"square\"", {"square", "hex"},
-             "initial grid: square, or hexagonal (odd rows shifted half a pitch); no contacts either way"),
+      choice("sample.lattice", "\"hex\"", {"square", "hex"},
+             "initial grid: hexagonal (odd rows shifted half a pitch; docs/fidelity.md) or square; no contacts either way"),
       real("sample.jitter", "-", "0.02", 0.0, 0.45, "random x,y offset, fraction of the pitch (breaks straight columns)"),
       real("boundary.layer", "-", "2.0", 0.0, 100.0, "black/gray layer thickness in mean diameters", true),
       // box
@@ -61,8 +61,8 @@ std::vector<ParamSpec> make_table() {
       real("contact.s", "-", "0.41", 0.0, 10.0, "K_s / K_n, eq. (2)"),
       choice("contact.friction_cap", "\"magnitude\"", {"magnitude", "shifted", "repulsive"},
              "Coulomb cap, eq. (2): mu |f_n|, mu (f_n + k_H d0^1.5), or mu f_in (force of eqs. 1, 3 before adhesion)"),
-      choice("contact.branch", "\"velocity\"", {"velocity", "unloading"},
-             "departure branch: dd/dt < 0, or overlap below its maximum"),
+      choice("contact.branch", "\"unloading\"", {"velocity", "unloading"},
+             "departure branch: overlap below its maximum (docs/fidelity.md), or dd/dt < 0"),
       // time step
       {"time.dt", ParamKind::RealOrAuto, "s", "\"auto\"", 0.0, 1.0, {}, "time step, or \"auto\"", true},
       real("time.safety", "-", "0.02", 0.0, 0.2, "auto dt as a fraction of the stiffest contact period", true),
@@ -106,7 +106,7 @@ std::vector<ParamSpec> make_table() {
       {"stage.compress.max_time", ParamKind::RealOrAuto, "s", "\"auto\"", 0.0, 1e6, {},
        "safety limit on the stage's time; auto: 2 H0 / (wall_vmax or affine_speed)", true},
       integer("stage.compress.check_every", "steps", "1000", 1, 1e9, "rest criteria checked every N steps (the motion window)"),
-      flag("stage.compress.adhesion", "true", "adhesion on during this stage"),
+      flag("stage.compress.adhesion", "false", "adhesion on during this stage (off by default: docs/fidelity.md)"),
       // stage 3: relaxation by oscillating shear under P_0 (Fig. 2 (2))
       real("stage.relax.velocity", "m/s", "0.16", 0.0, 1e3, "V_e, gray speed (Table 2)", true),
       real("stage.relax.pressure", "N/m", "100.0", 0.0, 1e6, "P_0 on gray (Table 2)"),

@@ -17,17 +17,21 @@ using namespace crumble;
 using crumble::test::slurp;
 
 namespace {
-// 16 x 16, chi = 2, the velocity branch rule (MODEL.md default): captured contacts chatter.
+// 16 x 16 square grid, chi = 2 with adhesion during compression, the velocity branch
+// rule: captured contacts chatter.
 const char* compress_case = R"(
 [sample]
 nx = 16
 ny = 16
 delta = 1.0
 seed = 5
+lattice = "square"
 [contact]
 chi = 2.0
+branch = "velocity"
 [[stage]]
 type = "compress"
+adhesion = true
 check_every = 500
 [output]
 timeseries_every = 500

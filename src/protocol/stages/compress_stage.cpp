@@ -122,11 +122,14 @@ bool CompressStage::motion_sample(StageContext& x, const StageConfig& sc, std::s
   force_sum_ += hi.contact_force / (hi.pressure * e.box.lx());
   const double T = static_cast<double>(sc.integer("check_every")) * e.set.dt;
   if (static_cast<double>(++samples_) * T < sc.real("rest_window")) return false;
-  // Window done: compare its mean positions with the previous window's.
+  // Window done: compare its mean positions with the previous window's. Rattlers
+  // (fewer than 2 contacts now: no part of the force network) are not counted; without
+  // adhesion they bounce in their cages long after the packing has come to rest.
   const double n = static_cast<double>(samples_), lim = sc.real("rest_speed") * n * T;
+  const auto contacts = e.contact_counts();
   std::size_t movers = 0, nfree = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.group_of(i) != Group::Free) continue;
+    if (p.group_of(i) != Group::Free || contacts[i] < 2) continue;
     const auto id = static_cast<std::size_t>(p.id[i]);
     const double dx = sx_[id] / n, dy = sy_[id] / n;
     if (dx * dx + dy * dy > lim * lim) ++movers;
