@@ -32,4 +32,17 @@ int sweep_command(const std::string& file, const std::string& out, bool figures)
 
 int analyze_command(const std::string& dir, const std::vector<std::string>& sets);
 
+struct MovieOptions {
+  std::string run_dir;
+  std::string colour = "broken";  // broken, speed or group
+  std::string stage;              // only this stage's snapshots (empty: all)
+  std::string out;                // MP4 path (default RUNDIR/movie.mp4)
+  std::string frames_dir;         // PNG frames (default RUNDIR/movie/)
+  int fps = 25;
+  int width = 800;
+  double speed_max = 0;  // speed colour scale [m/s]; 0: the run's gray-layer speed
+  bool frames_only = false;
+};
+int movie_command(const MovieOptions& o);
+
 }  // namespace crumble

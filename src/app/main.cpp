@@ -51,6 +51,20 @@ int main(int argc, char** argv) {
   boxcount->add_option("--domain", bc_domain, "x0,x1,y0,y1 (default: bounding box)");
   boxcount->add_flag("--periodic-x", bc_periodic, "periodic in x over the domain width");
 
+  crumble::MovieOptions mv;
+  auto* movie = app.add_subcommand("movie", "render a run's snapshots to PNG frames and an MP4 (ffmpeg)");
+  movie->add_option("rundir", mv.run_dir, "run directory")->required()->check(CLI::ExistingDirectory);
+  movie->add_option("--colour", mv.colour, "broken (contacts lost in fracture), speed or group")
+      ->check(CLI::IsMember({"broken", "speed", "group"}));
+  movie->add_option("--stage", mv.stage, "only the snapshots of this stage type (e.g. fracture)");
+  movie->add_option("--fps", mv.fps, "frames per second")->check(CLI::Range(1, 240));
+  movie->add_option("--width", mv.width, "frame width in pixels")->check(CLI::Range(16, 8000));
+  movie->add_option("--speed-max", mv.speed_max, "top of the speed colour scale [m/s] (default: the gray layer's speed)")
+      ->check(CLI::PositiveNumber);
+  movie->add_option("--out", mv.out, "MP4 file (default RUNDIR/movie.mp4)");
+  movie->add_option("--frames", mv.frames_dir, "frames directory (default RUNDIR/movie)");
+  movie->add_flag("--frames-only", mv.frames_only, "PNG frames only, no MP4");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -62,6 +76,7 @@ int main(int argc, char** argv) {
   if (*params) return crumble::params_command();
   if (*sweep) return crumble::sweep_command(sw_file, sw_out, !sw_nofig);
   if (*analyze) return crumble::analyze_command(an_dir, an_sets);
+  if (*movie) return crumble::movie_command(mv);
   if (*boxcount) return crumble::boxcount_command(bc_csv, bc_domain, bc_periodic);
   return 2;
 }

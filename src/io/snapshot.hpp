@@ -14,9 +14,19 @@ struct SnapshotFields {
   std::vector<std::uint32_t> broken;    // contacts lost since the fracture stage began, per slot
 };
 
-// VTK UnstructuredGrid of points (ParaView: Glyph by "radius").
-void write_vtu(const std::string& path, const Particles& p, const SnapshotFields& f, double time, std::int64_t step);
-// LAMMPS text dump (OVITO reads it directly): id type x y z radius vx vy omega contacts broken.
+// Binary: raw little-endian arrays in one AppendedData block (UInt64 size headers),
+// about 3x smaller and 10x faster to write than ASCII; ASCII: every value as text.
+enum class VtuFormat { Binary, Ascii };
+
+// VTU format from its output.vtu_format name ("binary" or "ascii"); throws otherwise.
+VtuFormat vtu_format_from(const std::string& name);
+
+// VTK UnstructuredGrid of points (ParaView: Glyph by "radius"). Point data: id,
+// radius, velocity, omega, group, contacts, broken; field data TIME and STEP.
+void write_vtu(const std::string& path, const Particles& p, const SnapshotFields& f, double time, std::int64_t step,
+               VtuFormat format = VtuFormat::Binary);
+// LAMMPS text dump (OVITO and LAMMPS read_dump read it): id type x y z radius vx vy
+// omegaz contacts broken. Ids from 1 (powder id + 1), type = group + 1.
 void write_lammps_dump(const std::string& path, const Particles& p, const Box& box, const SnapshotFields& f,
                        std::int64_t step);
 

@@ -227,7 +227,8 @@ void Experiment::write_snapshot(const std::string& tag) {
   f.contacts = e_.contact_counts();
   broken_now(&f.broken);
   const std::string base = fmt::format("{}_{:09d}", tag, e_.step_count);
-  write_vtu((dir / (base + ".vtu")).string(), e_.p, f, e_.time, e_.step_count);
+  write_vtu((dir / (base + ".vtu")).string(), e_.p, f, e_.time, e_.step_count,
+            vtu_format_from(ps_.text("output.vtu_format")));
   write_lammps_dump((dir / (base + ".dump")).string(), e_.p, e_.box, f, e_.step_count);
   pvd_.emplace_back(e_.time, "snapshots/" + base + ".vtu");
   std::ofstream pvd(fs::path(out_) / "snapshots.pvd");
@@ -311,6 +312,9 @@ int Experiment::run(std::int64_t max_steps) {
   auto wall_now = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count(); };
   const std::int64_t ts_every = ps_.integer("output.timeseries_every");
   const std::int64_t snap_every = ps_.integer("output.snapshot_every");
+  // output.snapshot_interval in steps (dt is fixed for the run; at least every step).
+  const double snap_dt = ps_.real("output.snapshot_interval");
+  const std::int64_t snap_steps = snap_dt > 0 ? std::max<std::int64_t>(1, std::llround(snap_dt / e_.set.dt)) : 0;
   const std::int64_t ck_every = ps_.integer("output.checkpoint_every");
   const std::int64_t check_every = ps_.integer("output.check_every");
   const std::int64_t traj_every = ps_.integer("output.trajectory_every");
@@ -364,7 +368,7 @@ int Experiment::run(std::int64_t max_steps) {
       }
       if (n % ts_every == 0) timeseries_row(sc);
       if (traj && n % traj_every == 0) traj->write(n, e_.time, e_.p);
-      if (snap_every > 0 && n % snap_every == 0) write_snapshot(sc.type);
+      if ((snap_every > 0 && n % snap_every == 0) || (snap_steps > 0 && n % snap_steps == 0)) write_snapshot(sc.type);
       if (ck_every > 0 && n % ck_every == 0) {
         const auto now = std::chrono::steady_clock::now();
         st_.stage_wall += std::chrono::duration<double>(now - t_stage).count();
