@@ -9,3 +9,38 @@ target_compile_definitions(crumble_tests PRIVATE
 add_dependencies(crumble_tests crumble)
 gtest_discover_tests(crumble_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_test(NAME FiguresSelftest COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/figures_selftest.sh)
+
+# pytest tests (tests/python) with Debian's python3. A test whose package is missing is
+# reported as skipped by ctest (exit 77) and named at configure time; the build goes on.
+set(CRUMBLE_PYTHON "/usr/bin/python3" CACHE FILEPATH "python3 with Debian's modules, for the pytest tests")
+function(crumble_pytest name file)
+  cmake_parse_arguments(PT "" "" "MODULES;PROGRAMS" ${ARGN})
+  set(missing "")
+  foreach(m pytest numpy ${PT_MODULES})
+    execute_process(COMMAND ${CRUMBLE_PYTHON} -c "import ${m}" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+    if(NOT rc EQUAL 0)
+      list(APPEND missing "python module ${m}")
+    endif()
+  endforeach()
+  foreach(p ${PT_PROGRAMS})
+    find_program(CRUMBLE_HAVE_${p} ${p})
+    if(NOT CRUMBLE_HAVE_${p})
+      list(APPEND missing "program ${p}")
+    endif()
+  endforeach()
+  if(missing)
+    string(REPLACE ";" ", " missing "${missing}")
+    message(WARNING "test ${name} will be SKIPPED: missing ${missing} (tools/install-deps.sh installs them)")
+    add_test(NAME ${name} COMMAND sh -c "echo 'SKIPPED: ${name} needs ${missing}'; exit 77")
+    set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+    return()
+  endif()
+  add_test(NAME ${name}
+           COMMAND ${CRUMBLE_PYTHON} -m pytest -q -rs -p no:cacheprovider
+                   --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest_${name} ${CMAKE_CURRENT_SOURCE_DIR}/python/${file}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(${name} PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "CRUMBLE_BINARY=$<TARGET_FILE:crumble>;OMP_NUM_THREADS=1")
+endfunction()
+crumble_pytest(PyVtkReader test_vtk_reader.py MODULES vtk)
+crumble_pytest(PyLammpsReader test_lammps_reader.py PROGRAMS lmp)

@@ -10,3 +10,5 @@ echo
 echo "Results: runs/quick/summary.json (D_f, S_f, crack counts), runs/quick/timeseries.csv,"
 echo "  crack map picture: runs/quick/crack_map.png"
 echo "  snapshots for ParaView: runs/quick/snapshots.pvd; for OVITO: runs/quick/snapshots/*.dump"
+echo "  movie of the fracture: ./build/release/crumble movie runs/quick --stage fracture"
+echo "    (frames from the snapshots; for a smooth one run with --set output.snapshot_interval=1e-4)"

@@ -66,6 +66,11 @@ int run_command(const RunOptions& o) {
     }
     if (rc == 0) log.info("results in {}/: summary.json, timeseries.csv, snapshots/ (VTU for ParaView: snapshots.pvd; "
                           ".dump for OVITO), log.txt, config.toml", out);
+    if (rc == 0)
+      log.info("movie: `crumble movie {}` renders its snapshots to {}/movie.mp4{}", out, out,
+               ps.real("output.snapshot_interval") > 0
+                   ? std::string()
+                   : " (stage ends only here; add --set output.snapshot_interval=1e-4 for a smooth one)");
     return rc;
   } catch (const ConfigError& err) {
     fmt::print(stderr, "error: {}\n", err.what());

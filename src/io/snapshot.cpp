@@ -67,18 +67,19 @@ void write_vtu(const std::string& path, const Particles& p, const SnapshotFields
                VtuFormat format) {
   const std::size_t n = p.size();
   std::vector<double> xyz(3 * n, 0.0), v3(3 * n, 0.0);
-  std::vector<std::int64_t> conn(n), offs(n);
+  if (n >= (1ull << 31)) throw std::runtime_error("write_vtu: more than 2^31 powders");
+  std::vector<std::int32_t> conn(n), offs(n);
   std::vector<std::int32_t> group(n);
   for (std::size_t i = 0; i < n; ++i) {
     xyz[3 * i] = p.x[i], xyz[3 * i + 1] = p.y[i];
     v3[3 * i] = p.vx[i], v3[3 * i + 1] = p.vy[i];
-    conn[i] = static_cast<std::int64_t>(i), offs[i] = static_cast<std::int64_t>(i + 1);
+    conn[i] = static_cast<std::int32_t>(i), offs[i] = static_cast<std::int32_t>(i + 1);
     group[i] = p.group[i];
   }
   Array points = make_array("Float64", "position", 3, xyz);
   std::vector<Array> cells;
-  cells.push_back(make_array("Int64", "connectivity", 1, conn));
-  cells.push_back(make_array("Int64", "offsets", 1, offs));
+  cells.push_back(make_array("Int32", "connectivity", 1, conn));
+  cells.push_back(make_array("Int32", "offsets", 1, offs));
   cells.push_back(make_array("UInt8", "types", 1, std::vector<std::uint8_t>(n, 1)));  // VTK_VERTEX
   std::vector<Array> data;
   data.push_back(make_array("Int64", "id", 1, p.id));

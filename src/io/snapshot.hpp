@@ -15,7 +15,8 @@ struct SnapshotFields {
 };
 
 // Binary: raw little-endian arrays in one AppendedData block (UInt64 size headers),
-// about 3x smaller and 10x faster to write than ASCII; ASCII: every value as text.
+// exact doubles; for 40,000 powders 3.7 MB in 3 ms against ASCII's 4.7 MB in 97 ms
+// (tests/io/snapshot_test.cpp). ASCII: every value as text, 10 significant digits.
 enum class VtuFormat { Binary, Ascii };
 
 // VTU format from its output.vtu_format name ("binary" or "ascii"); throws otherwise.
