@@ -12,6 +12,8 @@ option(CRUMBLE_NATIVE "Tune for the build machine (-march=native)" ON)
 option(CRUMBLE_MPI "Build MPI support for sweeps" ON)
 option(CRUMBLE_TESTS "Build tests" ON)
 option(CRUMBLE_BENCH "Build Google Benchmark targets" ON)
+option(CRUMBLE_PYTHON_MODULE "Build the Python module (pybind11) when pybind11 is found" ON)
+set(CRUMBLE_PYTHON "/usr/bin/python3" CACHE FILEPATH "python3 with Debian's modules: the Python module and pytest tests")
 
 find_package(OpenMP REQUIRED)
 find_package(fmt REQUIRED)
@@ -42,9 +44,19 @@ if(MPI_CXX_FOUND)
   target_compile_definitions(crumble_lib PUBLIC CRUMBLE_HAVE_MPI=1)
 endif()
 
+if(CRUMBLE_PYTHON_MODULE)
+  # The Python module links the library into a shared object.
+  set_target_properties(crumble_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(crumble_lib PRIVATE -fno-semantic-interposition)
+endif()
+
 add_executable(crumble src/app/main.cpp)
 target_link_libraries(crumble PRIVATE crumble_lib)
 
+set(CRUMBLE_PYMODULE OFF)
+if(CRUMBLE_PYTHON_MODULE)
+  add_subdirectory(python)
+endif()
 if(CRUMBLE_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -12,10 +12,12 @@ add_test(NAME FiguresSelftest COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/fig
 
 # pytest tests (tests/python) with Debian's python3. A test whose package is missing is
 # reported as skipped by ctest (exit 77) and named at configure time; the build goes on.
-set(CRUMBLE_PYTHON "/usr/bin/python3" CACHE FILEPATH "python3 with Debian's modules, for the pytest tests")
 function(crumble_pytest name file)
-  cmake_parse_arguments(PT "" "" "MODULES;PROGRAMS" ${ARGN})
+  cmake_parse_arguments(PT "CRUMBLE_MODULE" "" "MODULES;PROGRAMS" ${ARGN})
   set(missing "")
+  if(PT_CRUMBLE_MODULE AND NOT CRUMBLE_PYMODULE)
+    list(APPEND missing "the crumble Python module (pybind11-dev, python3-dev)")
+  endif()
   foreach(m pytest numpy ${PT_MODULES})
     execute_process(COMMAND ${CRUMBLE_PYTHON} -c "import ${m}" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
     if(NOT rc EQUAL 0)
@@ -40,7 +42,9 @@ function(crumble_pytest name file)
                    --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest_${name} ${CMAKE_CURRENT_SOURCE_DIR}/python/${file}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(${name} PROPERTIES TIMEOUT 600
-                       ENVIRONMENT "CRUMBLE_BINARY=$<TARGET_FILE:crumble>;OMP_NUM_THREADS=1")
+                       ENVIRONMENT "CRUMBLE_BINARY=$<TARGET_FILE:crumble>;OMP_NUM_THREADS=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python")
 endfunction()
 crumble_pytest(PyVtkReader test_vtk_reader.py MODULES vtk)
 crumble_pytest(PyLammpsReader test_lammps_reader.py PROGRAMS lmp)
+crumble_pytest(PyModule test_module.py CRUMBLE_MODULE)
+crumble_pytest(PyExamples test_examples.py CRUMBLE_MODULE MODULES matplotlib)

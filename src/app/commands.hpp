@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "core/parameters.hpp"
+
 namespace crumble {
 
 struct RunOptions {
@@ -15,6 +17,8 @@ struct RunOptions {
   std::vector<std::string> sets;
 };
 int run_command(const RunOptions& o);
+// A fresh run directory: emptied when force, with the resolved config.toml.
+void start_run_dir(const ParamSet& ps, const std::string& out, bool force);
 
 struct BenchOptions {
   int threads = 0;

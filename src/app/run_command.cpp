@@ -14,6 +14,18 @@ namespace crumble {
 
 namespace fs = std::filesystem;
 
+void start_run_dir(const ParamSet& ps, const std::string& out, bool force) {
+  if (force && fs::exists(out)) fs::remove_all(out);
+  fs::create_directories(out);
+  // The resolved set; relative paths in it are kept relative to the case file.
+  ParamSet resolved = ps;
+  if (!resolved.text("particles.file").empty()) {
+    fs::path pf(resolved.text("particles.file"));
+    if (pf.is_relative()) resolved.set("particles.file", fs::absolute(fs::path(ps.base_dir) / pf).string());
+  }
+  std::ofstream(fs::path(out) / "config.toml") << to_toml(resolved);
+}
+
 int run_command(const RunOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const bool resuming = !o.resume_dir.empty();
@@ -43,17 +55,7 @@ int run_command(const RunOptions& o) {
     return 2;
   }
   try {
-    if (!resuming) {
-      if (o.force && fs::exists(out)) fs::remove_all(out);
-      fs::create_directories(out);
-      // The resolved set; relative paths in it are kept relative to the case file.
-      ParamSet resolved = ps;
-      if (!resolved.text("particles.file").empty()) {
-        fs::path pf(resolved.text("particles.file"));
-        if (pf.is_relative()) resolved.set("particles.file", fs::absolute(fs::path(ps.base_dir) / pf).string());
-      }
-      std::ofstream(fs::path(out) / "config.toml") << to_toml(resolved);
-    }
+    if (!resuming) start_run_dir(ps, out, o.force);
     Log log((fs::path(out) / "log.txt").string());
     log.info("crumble {} {} {} -> {}", CRUMBLE_VERSION, resuming ? "resume" : "run", resuming ? out : o.case_file, out);
     int rc = 0;

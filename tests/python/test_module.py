@@ -1,0 +1,215 @@
+# The Python module: cases from TOML files and dicts with the command line's errors,
+# the experiment by stage, by steps and whole (bit-identical to `crumble run`), the
+# state as numpy views, and the analysis giving the numbers of summary.json.
+import json
+import pathlib
+
+import numpy as np
+import pytest
+
+from conftest import ROOT, TINY_CASE, read_dump, run_crumble
+
+crumble = pytest.importorskip("crumble")
+
+
+def test_load_reads_every_key_with_defaults():
+    case = crumble.load(ROOT / "examples" / "quick.toml")
+    assert case["sample.nx"] == 48 and case["sample.ny"] == 48
+    assert case["material.E"] == 4.9e9  # a default
+    assert [s["type"] for s in case.stages] == ["compress", "relax", "fracture"]
+    assert case["stage.2.max_strain"] == case.stages[2]["max_strain"]
+    assert set(case.values()) == {p["key"] for p in crumble.parameter_table() if not p["key"].startswith("stage.")}
+
+
+def test_from_dict_equals_the_same_keys_in_a_file(tmp_path):
+    d = {"sample": {"nx": 12, "ny": 12, "delta": 1.0, "seed": 3}, "contact.chi": 1.0,
+         "contact": {"branch": "unloading"},
+         "stage": [{"type": "compress", "check_every": 500}, {"type": "relax", "cycles": 0.25},
+                   {"type": "fracture", "max_strain": 0.15}],
+         "output": {"timeseries_every": 100, "snapshot_interval": 2.0e-4}}
+    a = crumble.from_dict(d)
+    (tmp_path / "tiny.toml").write_text(TINY_CASE)
+    b = crumble.load(tmp_path / "tiny.toml")
+    assert a.values() == b.values()
+    assert a.stages == b.stages
+    assert a.to_toml() == b.to_toml()
+
+
+@pytest.mark.parametrize("table,key,value,message", [
+    ("sample", "nxx", 3, "unknown key 'sample.nxx'; nearest valid: sample.nx"),
+    ("sample", "nx", "twelve", "'sample.nx' must be an integer"),
+    ("contact", "chi", 80.0, "'contact.chi' = 80 is out of range [0, 50] %"),
+    ("contact", "branch", "sideways", "'contact.branch' = \"sideways\" is not one of: velocity, unloading"),
+])
+def test_errors_are_the_command_lines_and_name_the_key(tmp_path, table, key, value, message):
+    with pytest.raises(crumble.ConfigError, match=None) as e:
+        crumble.from_dict({table: {key: value}, "stage": [{"type": "compress"}]})
+    assert message in str(e.value)
+    assert isinstance(e.value, ValueError)
+    # the same case as a file: the same message from load() and from `crumble run`
+    toml = f"[{table}]\n{key} = {json.dumps(value)}\n[[stage]]\ntype = \"compress\"\n"
+    (tmp_path / "bad.toml").write_text(toml)
+    with pytest.raises(crumble.ConfigError) as f:
+        crumble.load(tmp_path / "bad.toml")
+    cli = run_crumble(["run", str(tmp_path / "bad.toml"), "--out", str(tmp_path / "out")])
+    assert cli.returncode == 2
+    assert cli.stderr.strip() == f"error: {f.value}"
+    assert message in str(f.value) and "bad.toml:2" in str(f.value)
+
+
+def test_set_checks_like_dash_dash_set():
+    case = crumble.from_dict({"sample": {"nx": 12, "ny": 12}, "stage": [{"type": "fracture"}]})
+    case.set("contact.chi", 2.5).set("stage.fracture.max_strain", 0.05)
+    assert case["contact.chi"] == 2.5 and case.stages[0]["max_strain"] == 0.05
+    with pytest.raises(crumble.ConfigError, match="'contact.chi' = -1 is out of range"):
+        case.set("contact.chi", -1.0)
+    with pytest.raises(crumble.ConfigError, match="contact.chj"):
+        case.set("contact.chj", 1.0)
+    with pytest.raises(crumble.ConfigError, match="boundary.layer"):  # consistency, as `crumble run` checks
+        crumble.from_dict({"sample": {"nx": 4, "ny": 4}, "boundary": {"layer": 3.0},
+                           "stage": [{"type": "relax"}]}).validate()
+
+
+@pytest.fixture(scope="module")
+def py_run(tmp_path_factory):
+    """The tiny case run from Python: one stage, then steps, then the rest, with progress."""
+    out = tmp_path_factory.mktemp("py") / "run"
+    case = crumble.load(_tiny_file(tmp_path_factory))
+    x = crumble.Experiment(case, out, threads=1)
+    log = {"stage0": x.stage, "step0": x.step}
+    assert x.run_stage() == 0
+    log.update(after_compress=(x.stage_index, x.stage, x.step, [s["type"] for s in x.stages_done]))
+    s = x.step
+    assert x.run_steps(500) == 0
+    log.update(after_steps=(x.stage, x.step - s))
+    seen = []
+    assert x.run(progress=lambda e: seen.append((e.step, e.stage)), every=5000) == 0
+    log.update(progress=seen)
+    return x, out, log
+
+
+def _tiny_file(factory):
+    p = factory.mktemp("case") / "tiny.toml"
+    p.write_text(TINY_CASE)
+    return p
+
+
+def test_run_by_stage_steps_and_whole(py_run):
+    x, out, log = py_run
+    assert log["stage0"] == "compress" and log["step0"] == 0
+    idx, stage, step, done = log["after_compress"]
+    assert (idx, stage, done) == (1, "relax", ["compress"])
+    assert step == x.stages_done[0]["steps"] > 0
+    assert log["after_steps"] == ("relax", 500)
+    steps = [s for s, _ in log["progress"]]
+    assert steps == sorted(steps) and len(steps) >= 4
+    assert x.finished and x.stage is None
+    assert [s["type"] for s in x.stages_done] == ["compress", "relax", "fracture"]
+    assert x.step == sum(s["steps"] for s in x.stages_done)
+    assert (out / "summary.json").exists() and (out / "crack_map.png").exists()
+
+
+def test_python_run_is_bit_identical_to_crumble_run(py_run, tiny_run):
+    x, out, _ = py_run
+    a = json.loads((out / "summary.json").read_text())
+    b = json.loads((tiny_run / "summary.json").read_text())
+    for k in ("steps", "fractal_dimension", "fractal_fit_r2", "free_area_fraction", "crack_powders",
+              "crack_clusters", "broken_contacts", "box_counts"):
+        assert a[k] == b[k], k
+    assert (out / "timeseries.csv").read_text() == (tiny_run / "timeseries.csv").read_text()
+
+
+def test_state_arrays_are_views_of_the_engine(py_run, tiny_run):
+    x, _, _ = py_run
+    p = x.particles()
+    assert len(p["x"]) == 144
+    assert not p["x"].flags.writeable and not p["x"].flags.owndata
+    assert np.shares_memory(p["x"], x.particles()["x"])  # no copy
+    c = x.particles(copy=True)
+    assert c["x"].flags.writeable and not np.shares_memory(c["x"], p["x"])
+    assert p["x"].dtype == np.float64 and p["group"].dtype == np.uint8 and p["id"].dtype == np.int64
+    np.testing.assert_array_equal(x.positions(), np.column_stack([p["x"], p["y"]]))
+    assert sorted(p["group"].tolist()).count(0) == 72  # free powders between the layers (36 black, 36 gray)
+    # the same state as the CLI run's last dump (ids from 1 there)
+    dump = next((tiny_run / "snapshots").glob("end_fracture_*.dump"))
+    _, _, _, names, rows = read_dump(dump)
+    d = np.array(rows)
+    by_id = {int(r[names.index("id")]) - 1: r for r in d}
+    for k in range(144):
+        r = by_id[int(p["id"][k])]
+        assert (p["x"][k], p["y"][k], p["vx"][k]) == (r[names.index("x")], r[names.index("y")], r[names.index("vx")])
+    cl = x.contacts()
+    n = len(cl["i"])
+    assert n > 0 and all(len(cl[k]) == n for k in cl)
+    assert np.shares_memory(cl["ds"], x.contacts()["ds"])
+    assert int(cl["touching"].sum()) == len(x.touching_pairs())
+    assert np.all(cl["dmax"][cl["touching"] == 1] > 0)  # history: the largest overlap of touching pairs
+    assert np.all(cl["i"] < 144) and np.all(cl["j"] < 144)
+
+
+def test_analysis_on_arrays_gives_summary_json(tiny_run):
+    r = crumble.read_run(tiny_run)
+    s = r.summary
+    a = r.analyze()
+    for k in ("crack_powders", "crack_clusters", "crack_powders_before_cut", "dropped_clusters",
+              "initial_contacts", "broken_contacts"):
+        assert a[k] == s[k], k
+    assert s["crack_powders"] > 0 and s["broken_contacts"] > 0
+    assert a["fractal_dimension"] == s["fractal_dimension"]
+    assert a["fractal_fit_r2"] == s["fractal_fit_r2"]
+    assert a["box_counts"].tolist() == s["box_counts"]
+    np.testing.assert_array_equal(a["box_sizes"], s["box_sizes"])
+    assert a["free_area_fraction"] == s["free_area_fraction"]
+    # free area from arrays, at the end of relaxation (eq. 4: the box width times the packing height)
+    e = crumble.read_run(tiny_run, "checkpoint_end_relax.bin")
+    p = e.particles()
+    xlo, xhi = e.box[:2]
+    height = np.max(p["y"] + p["radius"]) - np.min(p["y"] - p["radius"])
+    assert crumble.free_area_fraction(p["radius"], (xhi - xlo) * height) == pytest.approx(s["free_area_fraction"],
+                                                                                             rel=1e-14)
+    # fragments of the final network: the layers hold one big piece together
+    assert a["fragments"] >= 1 and a["largest_fragment"] > 72
+    assert a["fragment_sizes"].sum() == 144
+
+
+def test_box_count_equals_crumble_boxcount(tmp_path):
+    rng = np.random.default_rng(4)
+    t = rng.uniform(0, 1, 400)
+    x, y = t, 0.3 + 0.2 * np.sin(7 * t) + 0.01 * rng.uniform(size=400)
+    r = np.full(400, 0.004)
+    for radius, extra, dom in [(None, [], None), (r, [], None),
+                               (r, ["--domain", "0,1,0,1", "--periodic-x"], (0, 1, 0, 1))]:
+        csv = tmp_path / "pts.csv"
+        cols = [x, y] if radius is None else [x, y, radius]
+        np.savetxt(csv, np.column_stack(cols), delimiter=",", fmt="%.17g",
+                   header="x,y" if radius is None else "x,y,radius", comments="")
+        cli = run_crumble(["boxcount", str(csv), *extra])
+        assert cli.returncode == 0, cli.stderr
+        j = json.loads(cli.stdout)
+        py = crumble.box_count(x, y, radius, domain=dom, periodic_x=bool(extra))
+        assert float(f"{py['fractal_dimension']:.10g}") == j["fractal_dimension"]
+        assert float(f"{py['r2']:.10g}") == j["r2"]
+        assert py["counts"].tolist() == j["counts"] and py["columns"].tolist() == j["columns"]
+        assert 0.9 < py["fractal_dimension"] < 1.3  # a curve
+
+
+def test_cracks_fragments_and_breakpoint_on_hand_made_data():
+    # a chain 10-11-12-13 losing 11-12: 11 and 12 are crack powders; min_cluster 2 keeps them
+    ids = [10, 11, 12, 13]
+    ini = [[10, 11], [11, 12], [12, 13]]
+    c = crumble.find_cracks(ids, ini, [[10, 11], [12, 13]], threshold=1, min_cluster=2)
+    assert c["lost"].tolist() == [0, 1, 1, 0] and c["kept"].tolist() == [0, 1, 1, 0]
+    assert c["n_kept"] == 2 and c["cluster_sizes"].tolist() == [2]
+    assert crumble.find_cracks(ids, ini, [[10, 11], [12, 13]], min_cluster=3)["n_kept"] == 0
+    with pytest.raises(ValueError, match="99"):
+        crumble.find_cracks(ids, [[10, 99]], [])
+    labels, sizes = crumble.find_fragments(5, [[0, 1], [3, 4]])
+    assert labels.tolist() == [0, 0, 1, 2, 2] and sizes.tolist() == [2, 1, 2]
+    # y = 1 + 0.5 x up to x = 2, then slope 3: the breakpoint is found exactly
+    xs = np.array([0, 0.5, 1, 1.5, 2, 2.5, 3, 4])
+    ys = np.where(xs <= 2, 1 + 0.5 * xs, 2 + 3 * (xs - 2))
+    f = crumble.fit_breakpoint(xs, ys)
+    assert f["breakpoint"] == pytest.approx(2.0, abs=1e-12)
+    assert f["slope_left"] == pytest.approx(0.5) and f["slope_right"] == pytest.approx(3.0)
+    assert f["sse"] == pytest.approx(0.0, abs=1e-20)
+    assert crumble.fit_line([0, 1, 2], [1, 3, 5])["slope"] == pytest.approx(2.0)
