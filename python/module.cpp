@@ -203,11 +203,14 @@ PYBIND11_MODULE(_crumble, m) {
            py::arg("quiet") = false, py::arg("threads") = 0, py::arg("mode") = "new", py::arg("checkpoint") = "")
       .def(
           "run",
-          [](PyExperiment& h) {
+          [](PyExperiment& h, std::int64_t max_steps, bool one_stage) {
             py::gil_scoped_release unlocked;
-            return h.x->run();
+            return h.x->run(max_steps, one_stage);
           },
-          "Runs every remaining stage. Returns 0, or 1 after a blow-up (logged).")
+          py::arg("max_steps") = -1, py::arg("one_stage") = false,
+          "Runs the remaining stages, at most max_steps steps (>= 0), or up to the end of the current stage "
+          "(one_stage). Returns 0, or 1 after a blow-up (logged).")
+      .def_property_readonly("finished", [](const PyExperiment& h) { return h.x->finished(); })
       .def_property_readonly("out_dir", [](const PyExperiment& h) { return h.out; })
       .def_property_readonly("stage_index", [](const PyExperiment& h) { return h.x->state().stage; })
       .def_property_readonly("stage_step", [](const PyExperiment& h) { return h.x->state().stage_step; })

@@ -241,12 +241,12 @@ class Experiment:
         a callable progress(experiment) called every `every` steps. Returns 0, or 1 after a
         blow-up (logged)."""
         if progress is None:
-            return self._check(self._x.run(-1))
+            return self._x.run(-1)
         while not self.finished:
             rc = self._x.run(every)
             progress(self)
             if rc:
-                return self._check(rc)
+                return rc
         return 0
 
     def run_steps(self, n, progress=None, every=10000):
@@ -259,23 +259,19 @@ class Experiment:
             if progress:
                 progress(self)
             if rc:
-                return self._check(rc)
+                return rc
         return 0
 
     def run_stage(self, progress=None, every=10000):
         """Runs the current stage to its end criterion (and writes its end files)."""
         k = self.stage_index
         while not self.finished and self.stage_index == k:
-            rc = self._x.run_stage(every if progress else -1)
+            rc = self._x.run(every if progress else -1, True)
             if progress:
                 progress(self)
             if rc:
-                return self._check(rc)
+                return rc
         return 0
-
-    @staticmethod
-    def _check(rc):
-        return rc
 
     # where it is
     @property

@@ -307,7 +307,7 @@ void Experiment::write_summary(double wall_total) {
   std::ofstream(fs::path(out_) / "summary.json") << j.text(2) << "\n";
 }
 
-int Experiment::run(std::int64_t max_steps) {
+int Experiment::run(std::int64_t max_steps, bool one_stage) {
   const auto t_start = std::chrono::steady_clock::now();
   auto wall_now = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count(); };
   const std::int64_t ts_every = ps_.integer("output.timeseries_every");
@@ -326,8 +326,11 @@ int Experiment::run(std::int64_t max_steps) {
     traj = std::make_unique<TrajectoryCsv>(path, !fresh);
     if (fresh) traj->write(e_.step_count, e_.time, e_.p);
   }
-  log_.info("{}", dt_reason);
-  log_.info("{} powders, {} thread(s), skin {:.3g} m", e_.p.size(), omp_get_max_threads(), e_.set.skin);
+  if (!announced_) {
+    log_.info("{}", dt_reason);
+    log_.info("{} powders, {} thread(s), skin {:.3g} m", e_.p.size(), omp_get_max_threads(), e_.set.skin);
+    announced_ = true;
+  }
   std::int64_t taken = 0;  // steps in this call
 
   for (; st_.stage < static_cast<std::int32_t>(ps_.stages.size()); ++st_.stage) {
@@ -393,6 +396,12 @@ int Experiment::run(std::int64_t max_steps) {
     write_checkpoint(fmt::format("checkpoint_end_{}.bin", sc.type));
     --st_.stage;
     st_.wall_before = keep;
+    if (one_stage) {
+      ++st_.stage;
+      if (finished()) break;
+      st_.wall_before += wall_now();
+      return 0;
+    }
   }
   write_summary(st_.wall_before + wall_now());
   return 0;

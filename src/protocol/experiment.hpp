@@ -26,8 +26,8 @@ class Experiment {
   void reanalyze();
   // Runs the remaining stages, or at most max_steps steps of them (>= 0), after which a
   // later call goes on exactly where this one stopped. Returns 0, or 1 after a blow-up
-  // (message logged).
-  int run(std::int64_t max_steps = -1);
+  // (message logged). one_stage: stop at the end of the current stage.
+  int run(std::int64_t max_steps = -1, bool one_stage = false);
   // All stages done.
   bool finished() const { return st_.stage >= static_cast<std::int32_t>(ps_.stages.size()); }
 
@@ -57,6 +57,7 @@ class Experiment {
   std::unique_ptr<Stage> stage_;  // the current stage, while one runs
   std::vector<std::pair<double, std::string>> pvd_;  // (time, file) of snapshots
   std::vector<std::pair<std::string, std::string>> analysis_items_;
+  bool announced_ = false;  // time step and size logged by this session's first run()
 };
 
 }  // namespace crumble
