@@ -2,10 +2,14 @@
 # <build>/python/crumble, importable with PYTHONPATH=<build>/python, built for Debian's
 # python3 (CRUMBLE_PYTHON). Without pybind11 the rest of the build goes on.
 set(Python_EXECUTABLE ${CRUMBLE_PYTHON})
-set(PYBIND11_FINDPYTHON ON)
-find_package(pybind11 CONFIG QUIET)
-if(NOT pybind11_FOUND)
-  message(WARNING "pybind11 (Debian's pybind11-dev) not found: no Python module; its tests will be SKIPPED")
+find_package(Python COMPONENTS Interpreter Development.Module QUIET)
+if(Python_FOUND)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(NOT Python_FOUND OR NOT pybind11_FOUND)
+  message(WARNING "python3-dev or pybind11-dev missing (for ${CRUMBLE_PYTHON}): no Python module; its tests will "
+                  "be SKIPPED")
   set(CRUMBLE_PYMODULE OFF PARENT_SCOPE)
   return()
 endif()
