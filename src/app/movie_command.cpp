@@ -33,6 +33,11 @@ double run_speed_scale(const std::string& dir) {
       if (st.type == type) return st.real("velocity");
   return 0;
 }
+// The run's output.snapshot_interval [s] (0: unset or unknown).
+double run_snapshot_interval(const std::string& dir) {
+  const auto cfg = fs::path(dir) / "config.toml";
+  return fs::exists(cfg) ? load_config(cfg.string()).real("output.snapshot_interval") : 0.0;
+}
 }  // namespace
 
 int movie_command(const MovieOptions& o) {
@@ -54,20 +59,20 @@ int movie_command(const MovieOptions& o) {
   }
   try {
     const fs::path dir(o.run_dir);
-    // One frame for the whole movie: the box in x, every snapshot's extent in y.
+    // One frame for the whole movie: the box in x, the powders' extent over all frames
+    // in y (the box's y range still holds the uncompressed grid).
     Domain d{0, 0, 1e300, -1e300};
-    for (const auto& e : frames) {
-      const DumpFrame h = read_lammps_dump((dir / e.dump).string(), true);
-      d.x0 = h.xlo, d.x1 = h.xhi;
-      d.y0 = std::min(d.y0, h.ylo), d.y1 = std::max(d.y1, h.yhi);
-    }
     double vmax = o.speed_max > 0 ? o.speed_max : o.colour == "speed" ? run_speed_scale(o.run_dir) : 0;
-    if (o.colour == "speed" && vmax <= 0)
-      for (const auto& e : frames) {
-        const DumpFrame f = read_lammps_dump((dir / e.dump).string());
-        const auto &vx = f.column("vx"), &vy = f.column("vy");
-        for (std::size_t i = 0; i < vx.size(); ++i) vmax = std::max(vmax, std::hypot(vx[i], vy[i]));
+    const bool find_vmax = o.colour == "speed" && vmax <= 0;
+    for (const auto& e : frames) {
+      const DumpFrame f = read_lammps_dump((dir / e.dump).string());
+      const auto &y = f.column("y"), &r = f.column("radius"), &vx = f.column("vx"), &vy = f.column("vy");
+      d.x0 = f.xlo, d.x1 = f.xhi;
+      for (std::size_t i = 0; i < y.size(); ++i) {
+        d.y0 = std::min(d.y0, y[i] - r[i]), d.y1 = std::max(d.y1, y[i] + r[i]);
+        if (find_vmax) vmax = std::max(vmax, std::hypot(vx[i], vy[i]));
       }
+    }
     const fs::path fdir = o.frames_dir.empty() ? dir / "movie" : fs::path(o.frames_dir);
     fs::create_directories(fdir);
     for (const auto& f : fs::directory_iterator(fdir))
@@ -95,9 +100,14 @@ int movie_command(const MovieOptions& o) {
       prog.update(static_cast<std::int64_t>(k + 1), fmt::format("frame {}/{}", k + 1, frames.size()));
     }
     prog.finish(fmt::format("{} frames in {}", frames.size(), fdir.string()));
-    if (frames.size() < 2 * static_cast<std::size_t>(o.fps))
-      fmt::print(stderr, "note: only {} snapshots; for a smooth movie run with --set output.snapshot_interval=1e-4 "
-                         "(a snapshot every 1e-4 s of simulated time)\n", frames.size());
+    if (frames.size() < 2 * static_cast<std::size_t>(o.fps)) {
+      const double iv = run_snapshot_interval(o.run_dir);
+      fmt::print(stderr, "note: only {} frames ({:.2g} s of movie); {}\n", frames.size(),
+                 static_cast<double>(frames.size()) / o.fps,
+                 iv > 0 ? fmt::format("a smaller output.snapshot_interval than this run's {:g} s gives more", iv)
+                        : "for a smooth movie run with --set output.snapshot_interval=1e-4 (a snapshot every 1e-4 s "
+                          "of simulated time)");
+    }
     if (o.frames_only) return 0;
     if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) {
       fmt::print(stderr, "error: ffmpeg not found (apt-get install ffmpeg); the frames are in {}\n", fdir.string());

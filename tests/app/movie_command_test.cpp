@@ -58,9 +58,10 @@ struct Png {
   cairo_surface_t* s;
 };
 
-// Geometry of a 400 px frame of the three-powder box: 2e5 px/m, 16 px title band.
+// Geometry of a 400 px frame of the three-powder box: 2e5 px/m, 16 px title band, y
+// from the lowest to the highest powder edge (1.5e-4 .. 8.5e-4 m: 140 px).
 double px(double x) { return x * 2e5; }
-double py(double y) { return 16 + (1e-3 - y) * 2e5; }
+double py(double y) { return 16 + (8.5e-4 - y) * 2e5; }
 
 bool have(const char* tool) { return shell(std::string("command -v ") + tool + " >/dev/null").code == 0; }
 }  // namespace
@@ -81,7 +82,11 @@ TEST(MovieCommand, FramesDurationAndPixelsBySpeed) {
   ASSERT_EQ(probe.code, 0) << probe.out;
   EXPECT_NE(probe.out.find("nb_read_frames=50\n"), std::string::npos) << probe.out;
   EXPECT_NE(probe.out.find("width=400\n"), std::string::npos) << probe.out;
-  EXPECT_NE(probe.out.find("height=216\n"), std::string::npos) << probe.out;
+  // The frame is 140 px of sample + 16 px of title (+1 from rounding up); the MP4 pads it to even.
+  const int h = Png(run / "movie" / "frame_00000.png").height();
+  EXPECT_GE(h, 156);
+  EXPECT_LE(h, 157);
+  EXPECT_NE(probe.out.find(fmt::format("height={}\n", h + h % 2)), std::string::npos) << probe.out;
   const auto d = probe.out.find("duration=");
   ASSERT_NE(d, std::string::npos) << probe.out;
   EXPECT_NEAR(std::stod(probe.out.substr(d + 9)), 50 / 25.0, 1e-3);  // 50 frames at 25 fps
@@ -93,11 +98,11 @@ TEST(MovieCommand, FramesDurationAndPixelsBySpeed) {
     const Png png(run / "movie" / fmt::format("frame_{:05d}.png", k));
     ASSERT_TRUE(png.ok());
     EXPECT_EQ(png.width(), 400);
-    EXPECT_EQ(png.height(), 216);
+    EXPECT_EQ(png.height(), h);
     const double t = 20e-6 * (k + 1);
     EXPECT_EQ(png.at(px(3e-4 + t), py(5e-4)), fast) << "frame " << k;  // A where it has moved to
     EXPECT_EQ(png.at(px(1.5e-3), py(2.5e-4)), rest) << "frame " << k;  // B at rest
-    EXPECT_EQ(png.at(px(1.0e-3), py(1.0e-4)), 0xffffffu) << "frame " << k;  // background
+    EXPECT_EQ(png.at(px(1.0e-3), py(2.0e-4)), 0xffffffu) << "frame " << k;  // background
   }
   // A's start is empty by the last frame (it moved 1 mm).
   EXPECT_EQ(Png(run / "movie" / "frame_00049.png").at(px(3e-4), py(5e-4)), 0xffffffu);
@@ -132,14 +137,17 @@ TEST(MovieCommand, BrokenContactsOfAFracturedSample) {
   // Only the end-of-fracture snapshot (no periodic ones): one frame, and the note on smoothness.
   EXPECT_TRUE(fs::exists(run / "movie" / "frame_00000.png"));
   EXPECT_FALSE(fs::exists(run / "movie" / "frame_00001.png"));
-  EXPECT_NE(r.out.find("output.snapshot_interval"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("note: only 1 frames"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--set output.snapshot_interval=1e-4"), std::string::npos) << r.out;
   const auto list = read_snapshot_list(run.string());
   const auto& end = list.back();
   ASSERT_EQ(end.tag, "end_fracture");
-  // The frame's domain: the box in x, every listed snapshot's extent in y (the fracture one only).
+  // The frame's domain: the box in x, the powders' extent in y (of the one frame here).
   const DumpFrame f = read_lammps_dump((run / end.dump).string());
-  const auto &x = f.column("x"), &y = f.column("y"), &b = f.column("broken");
-  const Domain dom{f.xlo, f.xhi, f.ylo, f.yhi};
+  const auto &x = f.column("x"), &y = f.column("y"), &b = f.column("broken"), &rad = f.column("radius");
+  Domain dom{f.xlo, f.xhi, 1e300, -1e300};
+  for (std::size_t i = 0; i < y.size(); ++i) dom.y0 = std::min(dom.y0, y[i] - rad[i]), dom.y1 = std::max(dom.y1, y[i] + rad[i]);
+  EXPECT_LT(dom.y1, f.yhi - 1e-4);  // compressed well below the grid's box
   CrackMapOptions o;
   o.width_px = 600;
   o.title = "t";
