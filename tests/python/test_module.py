@@ -213,3 +213,25 @@ def test_cracks_fragments_and_breakpoint_on_hand_made_data():
     assert f["slope_left"] == pytest.approx(0.5) and f["slope_right"] == pytest.approx(3.0)
     assert f["sse"] == pytest.approx(0.0, abs=1e-20)
     assert crumble.fit_line([0, 1, 2], [1, 3, 5])["slope"] == pytest.approx(2.0)
+
+
+def test_resume_after_a_stage_and_refusing_a_used_directory(tmp_path, tiny_run):
+    out = tmp_path / "run"
+    x = crumble.Experiment(crumble.load(_case(tmp_path)), out, threads=1)
+    assert x.run_stage() == 0 and x.stage == "relax"
+    del x
+    with pytest.raises(crumble.ConfigError, match="exists; pass force=True"):
+        crumble.Experiment(crumble.load(_case(tmp_path)), out)
+    y = crumble.Experiment.resume(out, threads=1)
+    assert y.stage == "relax" and y.step > 0
+    assert y.run() == 0 and y.finished
+    a = json.loads((out / "summary.json").read_text())
+    b = json.loads((tiny_run / "summary.json").read_text())
+    assert (a["steps"], a["fractal_dimension"], a["crack_powders"]) == (b["steps"], b["fractal_dimension"],
+                                                                         b["crack_powders"])
+
+
+def _case(d):
+    p = d / "tiny.toml"
+    p.write_text(TINY_CASE)
+    return p
