@@ -291,11 +291,14 @@ PYBIND11_MODULE(_crumble, m) {
       py::arg("ids"), py::arg("initial"), py::arg("final"), py::arg("threshold") = 1, py::arg("min_cluster") = 7);
   m.def(
       "find_fragments",
-      [](std::size_t n, IdIn contacts) {
-        const Fragments f = find_fragments(n, pairs_of(contacts, "contacts"));
+      [](IdIn ids, IdIn contacts) {
+        const auto c = pairs_of(contacts, "contacts");
+        const FragmentResult f =
+            find_fragments(std::span<const std::int64_t>(ids.data(), static_cast<std::size_t>(ids.size())), c);
         return py::make_tuple(copy(f.label), copy(std::vector<std::int64_t>(f.sizes.begin(), f.sizes.end())));
       },
-      py::arg("n"), py::arg("contacts"));
+      py::arg("ids"), py::arg("contacts"),
+      "Pieces of a contact network: (label per powder, sizes largest first); contacts name ids.");
   m.def("free_area_fraction", [](DoubleIn r, double area) { return free_area_fraction(span_of(r), area); },
         py::arg("radius"), py::arg("area"));
   m.def(

@@ -26,7 +26,7 @@ print(f"summary.json: D_f = {s['fractal_dimension']}, crack powders {s['crack_po
 r = run.analyze(min_cluster=a.min_cluster)
 print(f"from arrays:  D_f = {r['fractal_dimension']}, crack powders {r['crack_powders']} in "
       f"{r['crack_clusters']} clusters, {r['broken_contacts']} of {r['initial_contacts']} contacts broken, "
-      f"{r['fragments']} fragments (largest {r['largest_fragment']} powders)")
+      f"{r['fragments']} fragments (the largest {100 * r['largest_fragment_fraction']:.1f}% of the powders)")
 speed = np.hypot(p["vx"], p["vy"])
 print(f"speed: mean {speed.mean():.4g} m/s, max {speed.max():.4g} m/s")
 if a.plot:

@@ -22,8 +22,8 @@ import numpy as np
 
 from . import _crumble
 from ._crumble import ConfigError, __version__  # noqa: F401
-from ._crumble import (box_count as _box_count, coordination_numbers, find_fragments,  # noqa: F401
-                       fit_breakpoint, fit_line, free_area_fraction, parameter_table)
+from ._crumble import (box_count as _box_count, coordination_numbers, fit_breakpoint,  # noqa: F401
+                       fit_line, free_area_fraction, parameter_table)
 
 __all__ = ["ConfigError", "Params", "load", "from_dict", "Experiment", "box_count", "find_cracks",
            "find_fragments", "free_area_fraction", "coordination_numbers", "fit_breakpoint", "fit_line",
@@ -162,6 +162,12 @@ def box_count(x, y, radius=None, domain=None, periodic_x=False, **options):
     return _box_count(x, y, r, list(map(float, domain)), periodic_x, **options)
 
 
+def find_fragments(ids, contacts):
+    """The pieces of a contact network: (label per powder, sizes largest first); ids[i]
+    names powder i, contacts are (k, 2) ids; a powder touching nothing is a piece of one."""
+    return _crumble.find_fragments(np.ascontiguousarray(ids, dtype=np.int64), _pairs(contacts))
+
+
 def find_cracks(ids, initial, final, threshold=1, min_cluster=7):
     """Crack powders (lost >= threshold initial contacts) and their clusters in the initial
     network, clusters below min_cluster dropped. ids[i] names powder i; contacts are (k, 2)
@@ -178,7 +184,7 @@ def _broken_count(initial, final):
 def fracture_analysis(particles, box, initial, final, layer, lost_contacts=1, min_cluster=7):
     """The crack analysis of a run (section 4) on arrays, step by step as `crumble run`
     does it: crack powders and clusters, D_f of the kept crack powders as discs (periodic
-    in x, smallest box one mean diameter), fragments of the final network. particles: the
+    in x, smallest box one mean diameter), fragments of the final network (with the layers). particles: the
     dict of Experiment.particles(); box: (xlo, xhi, ...); initial/final/layer: (k, 2) ids."""
     p = particles
     ids, x, y, r = p["id"], p["x"], p["y"], p["radius"]
@@ -203,11 +209,11 @@ def fracture_analysis(particles, box, initial, final, layer, lost_contacts=1, mi
         bc = box_count(xk, y[kept], r[kept], domain, periodic_x=True, min_size=mean_d)
         out.update(fractal_dimension=bc["fractal_dimension"], fractal_fit_r2=bc["r2"], box_sizes=bc["sizes"],
                    box_counts=bc["counts"], boxes=bc)
-    # fragments: pieces held together by the final contacts (index pairs)
-    slot = {int(i): k for k, i in enumerate(ids.tolist())}
-    fin_idx = np.array([[slot[a], slot[b]] for a, b in fin.tolist()], dtype=np.int64).reshape(-1, 2)
-    labels, sizes = find_fragments(n, fin_idx)
-    out.update(fragments=len(sizes), largest_fragment=int(sizes.max()) if len(sizes) else 0,
+    # fragments: pieces held together by the final contacts (layers included)
+    labels, sizes = find_fragments(ids, fin)
+    out.update(fragments=len(sizes), fragments_min_cluster=int(np.sum(sizes >= min_cluster)),
+               largest_fragment_fraction=float(sizes[0]) / n if len(sizes) else 0.0,
+               second_fragment_fraction=float(sizes[1]) / n if len(sizes) > 1 else 0.0,
                fragment_labels=labels, fragment_sizes=sizes)
     return out
 

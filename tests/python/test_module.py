@@ -167,9 +167,10 @@ def test_analysis_on_arrays_gives_summary_json(tiny_run):
     height = np.max(p["y"] + p["radius"]) - np.min(p["y"] - p["radius"])
     assert crumble.free_area_fraction(p["radius"], (xhi - xlo) * height) == pytest.approx(s["free_area_fraction"],
                                                                                              rel=1e-14)
-    # fragments of the final network: the layers hold one big piece together
-    assert a["fragments"] >= 1 and a["largest_fragment"] > 72
-    assert a["fragment_sizes"].sum() == 144
+    # fragments of the final network, as summary.json has them
+    for k in ("fragments", "fragments_min_cluster", "largest_fragment_fraction", "second_fragment_fraction"):
+        assert a[k] == s[k], k
+    assert a["fragment_sizes"].sum() == 144 and a["fragment_sizes"][0] > 72  # the layers hold one big piece
 
 
 def test_box_count_equals_crumble_boxcount(tmp_path):
@@ -203,8 +204,10 @@ def test_cracks_fragments_and_breakpoint_on_hand_made_data():
     assert crumble.find_cracks(ids, ini, [[10, 11], [12, 13]], min_cluster=3)["n_kept"] == 0
     with pytest.raises(ValueError, match="99"):
         crumble.find_cracks(ids, [[10, 99]], [])
-    labels, sizes = crumble.find_fragments(5, [[0, 1], [3, 4]])
-    assert labels.tolist() == [0, 0, 1, 2, 2] and sizes.tolist() == [2, 1, 2]
+    labels, sizes = crumble.find_fragments([7, 8, 9, 10, 11], [[7, 8], [10, 11], [11, 9]])
+    assert labels.tolist() == [1, 1, 0, 0, 0] and sizes.tolist() == [3, 2]  # largest first
+    with pytest.raises(ValueError, match="unknown powder id 12"):
+        crumble.find_fragments([7, 8], [[7, 12]])
     # y = 1 + 0.5 x up to x = 2, then slope 3: the breakpoint is found exactly
     xs = np.array([0, 0.5, 1, 1.5, 2, 2.5, 3, 4])
     ys = np.where(xs <= 2, 1 + 0.5 * xs, 2 + 3 * (xs - 2))
