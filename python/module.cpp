@@ -33,7 +33,7 @@ namespace {
 template <class T>
 py::array view(const std::vector<T>& v, py::handle owner) {
   py::array a(py::dtype::of<T>(), {v.size()}, {sizeof(T)}, v.data(), owner);
-  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  a.attr("setflags")(py::arg("write") = false);
   return a;
 }
 template <class T>

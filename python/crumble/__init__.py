@@ -27,7 +27,7 @@ from ._crumble import (box_count as _box_count, coordination_numbers, fit_breakp
 
 __all__ = ["ConfigError", "Params", "load", "from_dict", "Experiment", "box_count", "find_cracks",
            "find_fragments", "free_area_fraction", "coordination_numbers", "fit_breakpoint", "fit_line",
-           "parameter_table", "read_run"]
+           "parameter_table", "fracture_analysis", "read_run"]
 
 
 # ---- parameters ---------------------------------------------------------------------
@@ -244,7 +244,8 @@ class Experiment:
     # running
     def run(self, progress=None, every=10000):
         """Runs every remaining stage. progress: None (the stage progress bar on stderr), or
-        a callable progress(experiment) called every `every` steps. Returns 0, or 1 after a
+        a callable progress(experiment) called every `every` steps (Ctrl-C is seen between
+        those calls; without a callback only when the run returns). Returns 0, or 1 after a
         blow-up (logged)."""
         if progress is None:
             return self._x.run(-1)
