@@ -184,7 +184,8 @@ def _broken_count(initial, final):
 def fracture_analysis(particles, box, initial, final, layer, lost_contacts=1, min_cluster=7):
     """The crack analysis of a run (section 4) on arrays, step by step as `crumble run`
     does it: crack powders and clusters, D_f of the kept crack powders as discs (periodic
-    in x, smallest box one mean diameter), fragments of the final network (with the layers). particles: the
+    in x, smallest box one mean diameter), fragments of the unbroken network (initial
+    contacts still touching, and the layers). particles: the
     dict of Experiment.particles(); box: (xlo, xhi, ...); initial/final/layer: (k, 2) ids."""
     p = particles
     ids, x, y, r = p["id"], p["x"], p["y"], p["radius"]
@@ -209,8 +210,11 @@ def fracture_analysis(particles, box, initial, final, layer, lost_contacts=1, mi
         bc = box_count(xk, y[kept], r[kept], domain, periodic_x=True, min_size=mean_d)
         out.update(fractal_dimension=bc["fractal_dimension"], fractal_fit_r2=bc["r2"], box_sizes=bc["sizes"],
                    box_counts=bc["counts"], boxes=bc)
-    # fragments: pieces held together by the final contacts (layers included)
-    labels, sizes = find_fragments(ids, fin)
+    # fragments: pieces held together by the contacts that never broke (initial and still
+    # touching) and those inside the layers, as run_analysis counts them
+    finset = {tuple(q) for q in _pairs(final).tolist()}
+    unbroken = [q for q in _pairs(initial).tolist() if tuple(q) in finset] + lay.tolist()
+    labels, sizes = find_fragments(ids, unbroken)
     out.update(fragments=len(sizes), fragments_min_cluster=int(np.sum(sizes >= min_cluster)),
                largest_fragment_fraction=float(sizes[0]) / n if len(sizes) else 0.0,
                second_fragment_fraction=float(sizes[1]) / n if len(sizes) > 1 else 0.0,
