@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "core/parameters.hpp"
+
 namespace crumble {
 
 struct RunOptions {
@@ -15,6 +17,8 @@ struct RunOptions {
   std::vector<std::string> sets;
 };
 int run_command(const RunOptions& o);
+// A fresh run directory: emptied when force, with the resolved config.toml.
+void start_run_dir(const ParamSet& ps, const std::string& out, bool force);
 
 struct BenchOptions {
   int threads = 0;
@@ -31,5 +35,18 @@ int params_command();
 int sweep_command(const std::string& file, const std::string& out, bool figures);
 
 int analyze_command(const std::string& dir, const std::vector<std::string>& sets);
+
+struct MovieOptions {
+  std::string run_dir;
+  std::string colour = "broken";  // broken, speed or group
+  std::string stage;              // only this stage's snapshots (empty: all)
+  std::string out;                // MP4 path (default RUNDIR/movie.mp4)
+  std::string frames_dir;         // PNG frames (default RUNDIR/movie/)
+  int fps = 25;
+  int width = 800;
+  double speed_max = 0;  // speed colour scale [m/s]; 0: the run's gray-layer speed
+  bool frames_only = false;
+};
+int movie_command(const MovieOptions& o);
 
 }  // namespace crumble
