@@ -31,13 +31,26 @@ constexpr std::uint64_t checkpoint_magic = 0x31504b43424d5243ULL;  // "CRMBCKP1"
 
 // Keeps the header and rows whose first field (a step) is <= step: output written after
 // the checkpoint we resume from is dropped, so resumed files equal uninterrupted ones.
-void truncate_rows_after(const std::string& path, std::int64_t step) {
+// A row at exactly `step` whose third field (the stage) is `next_stage` is dropped too:
+// a stage-end checkpoint precedes the next stage's first row, which the resumed run
+// writes again when it begins that stage.
+void truncate_rows_after(const std::string& path, std::int64_t step, const std::string& next_stage = {}) {
   std::ifstream in(path);
   if (!in) return;
   std::string line, out;
   bool first = true;
   while (std::getline(in, line)) {
-    if (first || std::stoll(line.substr(0, line.find(','))) <= step) out += line + "\n";
+    bool keep = first;
+    if (!first) {
+      const auto c1 = line.find(',');
+      const std::int64_t at = std::stoll(line.substr(0, c1));
+      keep = at <= step;
+      if (keep && at == step && !next_stage.empty()) {
+        const auto c2 = line.find(',', c1 + 1), c3 = line.find(',', c2 + 1);
+        keep = line.substr(c2 + 1, c3 - c2 - 1) != next_stage;
+      }
+    }
+    if (keep) out += line + "\n";
     first = false;
   }
   in.close();
@@ -128,7 +141,10 @@ Experiment::Experiment(const ParamSet& ps, std::string out_dir, Log& log) : Expe
 Experiment Experiment::resume(const ParamSet& ps, std::string out_dir, Log& log) {
   Experiment x = load(ps, out_dir, "checkpoint.bin", log);
   for (const char* f : {"timeseries.csv", "trajectory.csv"})
-    truncate_rows_after((fs::path(out_dir) / f).string(), x.e_.step_count);
+    truncate_rows_after((fs::path(out_dir) / f).string(), x.e_.step_count,
+                        !x.st_.begun && x.st_.stage < static_cast<std::int32_t>(ps.stages.size())
+                            ? ps.stages[static_cast<std::size_t>(x.st_.stage)].type
+                            : std::string());
   log.info("resumed at step {} (stage {} of {}, {} steps into it)", x.e_.step_count, x.st_.stage + 1, ps.stages.size(),
            x.st_.stage_step);
   return x;
