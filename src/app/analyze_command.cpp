@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
+#include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "protocol/experiment.hpp"
 
@@ -23,7 +24,13 @@ int analyze_command(const std::string& dir, const std::vector<std::string>& sets
         throw ConfigError(fmt::format("--set {}: analyze only changes analysis.* keys (see `crumble params`)", s));
       apply_override(ps, s);
     }
+    Log quiet;  // verify the checkpoint before anything in the directory changes
+    quiet.quiet = true;
+    Experiment::load(ps, dir, "checkpoint_end_fracture.bin", quiet);
   } catch (const ConfigError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 2;
+  } catch (const CheckpointError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 2;
   }

@@ -1,6 +1,7 @@
 #pragma once
 // The subcommands of the `crumble` executable. Each returns the process exit code:
-// 0 success, 1 runtime failure, 2 bad input (config, arguments, files).
+// 0 success, 1 runtime failure, 2 bad input (config, arguments, files, a damaged or
+// foreign checkpoint), 128 + N stopped cleanly by signal N (SIGTERM: 143, SIGINT: 130).
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@ struct RunOptions {
   int threads = 0;      // 0: OpenMP default
   bool force = false;
   std::string resume_dir;  // non-empty: continue this run from its checkpoint
+  bool previous = false;   // with resume_dir: from checkpoint.prev.bin, the one before the newest
   std::vector<std::string> sets;
 };
 int run_command(const RunOptions& o);

@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
   run->add_option("case", ro.case_file, "case TOML file")->check(CLI::ExistingFile);
   run->add_option("--resume", ro.resume_dir, "continue the run in this directory from its last checkpoint")
       ->check(CLI::ExistingDirectory);
+  run->add_flag("--previous", ro.previous,
+                "with --resume: continue from checkpoint.prev.bin, the checkpoint before the newest (when that one is "
+                "damaged); the newest is kept as checkpoint.rejected.bin");
   run->add_option("--out", ro.out_dir, "run directory (default runs/<case name>)");
   run->add_option("--threads", ro.threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
   run->add_flag("--force", ro.force, "overwrite an existing run directory");

@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
+#include "core/stop_request.hpp"
+#include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "protocol/experiment.hpp"
 #include "protocol/validate.hpp"
@@ -14,21 +16,70 @@ namespace crumble {
 
 namespace fs = std::filesystem;
 
+namespace {
+// The step of an intact checkpoint DIR/NAME, or throws CheckpointError. Writes nothing.
+std::int64_t verify_checkpoint(const ParamSet& ps, const std::string& dir, const std::string& name) {
+  Log quiet;
+  quiet.quiet = true;
+  return Experiment::load(ps, dir, name, quiet).engine().step_count;
+}
+
+// Which checkpoint --resume continues from; throws ConfigError (exit 2, nothing changed)
+// when the newest is damaged, naming the one before it if that one is intact.
+std::string pick_checkpoint(const ParamSet& ps, const std::string& dir, bool previous) {
+  const std::string newest = "checkpoint.bin", prev = "checkpoint.prev.bin";
+  const fs::path d(dir);
+  if (previous) {
+    if (!fs::exists(d / prev)) throw ConfigError(fmt::format("--previous: {} does not exist", (d / prev).string()));
+    verify_checkpoint(ps, dir, prev);
+    return prev;
+  }
+  std::string problem;
+  try {
+    if (fs::exists(d / newest)) {
+      verify_checkpoint(ps, dir, newest);
+      return newest;
+    }
+    problem = fmt::format("--resume {}: no checkpoint.bin yet", dir);
+  } catch (const CheckpointError& err) {
+    problem = err.what();
+  }
+  std::string offer;
+  if (fs::exists(d / prev)) {
+    try {
+      const auto step = verify_checkpoint(ps, dir, prev);
+      offer = fmt::format("; the checkpoint before it, {} (step {}), is intact: continue from it with crumble run "
+                          "--resume {} --previous",
+                          (d / prev).string(), step, dir);
+    } catch (const CheckpointError& err) {
+      offer = fmt::format("; the checkpoint before it is not usable either ({})", err.what());
+    }
+  } else {
+    offer = "; there is no earlier checkpoint (checkpoint.prev.bin): start the run again with --force";
+  }
+  throw ConfigError(problem + offer);
+}
+}  // namespace
+
 int run_command(const RunOptions& o) {
+  install_stop_handlers();
   if (o.threads > 0) omp_set_num_threads(o.threads);
   const bool resuming = !o.resume_dir.empty();
   const std::string out = resuming ? o.resume_dir
                           : o.out_dir.empty() ? (fs::path("runs") / fs::path(o.case_file).stem()).string()
                                               : o.out_dir;
   ParamSet ps;
+  std::string checkpoint;
   try {
+    if (o.previous && !resuming) throw ConfigError("--previous goes with --resume DIR");
     if (resuming) {
       const auto cfg = fs::path(out) / "config.toml";
       if (!fs::exists(cfg)) throw ConfigError(fmt::format("--resume {}: no config.toml there (not a run directory)", out));
-      if (!fs::exists(fs::path(out) / "checkpoint.bin"))
+      if (!fs::exists(fs::path(out) / "checkpoint.bin") && !fs::exists(fs::path(out) / "checkpoint.prev.bin"))
         throw ConfigError(fmt::format("--resume {}: no checkpoint.bin yet; start the run again with --force", out));
-      ps = load_config(cfg.string());
       if (!o.sets.empty()) throw ConfigError("--set cannot change a run being resumed");
+      ps = load_config(cfg.string());
+      checkpoint = pick_checkpoint(ps, out, o.previous);
     } else {
       if (o.case_file.empty()) throw ConfigError("run: give a CASE.toml, or --resume DIR");
       ps = load_config(o.case_file);
@@ -52,12 +103,21 @@ int run_command(const RunOptions& o) {
         fs::path pf(resolved.text("particles.file"));
         if (pf.is_relative()) resolved.set("particles.file", fs::absolute(fs::path(ps.base_dir) / pf).string());
       }
-      std::ofstream(fs::path(out) / "config.toml") << to_toml(resolved);
+      const std::string text = to_toml(resolved);
+      write_file_atomic((fs::path(out) / "config.toml").string(), std::vector<char>(text.begin(), text.end()));
     }
     Log log((fs::path(out) / "log.txt").string());
     log.info("crumble {} {} {} -> {}", CRUMBLE_VERSION, resuming ? "resume" : "run", resuming ? out : o.case_file, out);
     int rc = 0;
     if (resuming) {
+      if (checkpoint != "checkpoint.bin") {
+        // The newest is set aside (not rotated into checkpoint.prev.bin by the next write).
+        const fs::path d(out);
+        if (fs::exists(d / "checkpoint.bin")) fs::rename(d / "checkpoint.bin", d / "checkpoint.rejected.bin");
+        fs::copy_file(d / checkpoint, d / "checkpoint.bin", fs::copy_options::overwrite_existing);
+        log.info("continuing from {} (the checkpoint before the newest); the newest is kept as checkpoint.rejected.bin",
+                 checkpoint);
+      }
       auto x = Experiment::resume(ps, out, log);
       rc = x.run();
     } else {
@@ -68,6 +128,9 @@ int run_command(const RunOptions& o) {
                           ".dump for OVITO), log.txt, config.toml", out);
     return rc;
   } catch (const ConfigError& err) {
+    fmt::print(stderr, "error: {}\n", err.what());
+    return 2;
+  } catch (const CheckpointError& err) {
     fmt::print(stderr, "error: {}\n", err.what());
     return 2;
   } catch (const std::exception& err) {

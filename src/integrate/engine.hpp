@@ -85,9 +85,12 @@ class Engine {
 
   // Exact state for checkpoints (particles, lists, history, walls, body, clocks).
   void save(class BinaryWriter& w) const;
+  // Refuses (std::runtime_error) content that is not a state this engine could have
+  // written: lengths, ids, pair indices.
   void load(class BinaryReader& r);
 
  private:
+  void check_loaded() const;
   // advance = false: the initial pass of init(), which leaves the tangential history
   // where it is (no vt dt added). packed_fresh: cl_.packed holds the present state
   // (written by kick_drift or rebuild).

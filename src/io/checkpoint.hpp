@@ -1,13 +1,38 @@
 #pragma once
-// Checkpoint files: a magic header, then the engine's exact state and the experiment's.
-// Written to a temporary file, flushed to disk and renamed, so a crash while writing
-// never leaves a broken checkpoint as the latest.
+// Checkpoint files (docs/reliability.md): a 24-byte header (magic "CRMBCKPT", format
+// version, byte-order mark, content length), the content (the engine's exact state and
+// the experiment's), and an XXH3-64 checksum over everything before it. A damaged,
+// truncated, foreign or newer-version file is refused with a CheckpointError naming
+// the file and what is wrong. Files are written to a temporary name, flushed and
+// renamed, so a crash while writing never leaves a broken file as the latest, and a
+// failed write leaves no temporary behind.
+#include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace crumble {
 
-void write_file_atomic(const std::string& path, const std::vector<char>& data);
+inline constexpr std::uint32_t checkpoint_format_version = 2;
+inline constexpr std::size_t checkpoint_header_size = 24;
+
+struct CheckpointError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Header + content + checksum.
+std::vector<char> seal_checkpoint(const std::vector<char>& content);
+// Verifies a whole checkpoint file's bytes and returns its content; `name` is used in
+// messages. Throws CheckpointError.
+std::vector<char> open_checkpoint(const std::vector<char>& file, const std::string& name);
+// read_file + open_checkpoint.
+std::vector<char> read_checkpoint(const std::string& path);
+
+// Writes path atomically (temporary file, fsync, rename, fsync of the directory). With
+// keep_previous non-empty, an existing file at path is first kept under that name (the
+// previous checkpoint). Throws std::runtime_error naming the file and the system's
+// reason (e.g. "No space left on device"); the temporary file is removed on failure.
+void write_file_atomic(const std::string& path, const std::vector<char>& data, const std::string& keep_previous = "");
 std::vector<char> read_file(const std::string& path);
 
 }  // namespace crumble

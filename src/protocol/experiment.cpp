@@ -19,6 +19,7 @@
 #include "io/progress.hpp"
 #include "io/snapshot.hpp"
 #include "io/trajectory_csv.hpp"
+#include "core/stop_request.hpp"
 #include "protocol/sample.hpp"
 #include "protocol/setup.hpp"
 
@@ -27,7 +28,6 @@ namespace crumble {
 namespace fs = std::filesystem;
 
 namespace {
-constexpr std::uint64_t checkpoint_magic = 0x31504b43424d5243ULL;  // "CRMBCKP1"
 
 // Keeps the header and rows whose first field (a step) is <= step: output written after
 // the checkpoint we resume from is dropped, so resumed files equal uninterrupted ones.
@@ -83,6 +83,7 @@ void get_state(BinaryReader& r, ExperimentState& s) {
   s.six_fraction = r.get<double>();
   s.wall_before = r.get<double>();
   const auto n = r.get<std::uint64_t>();
+  if (n > 1024) throw std::runtime_error(fmt::format("inconsistent content: {} stage records", n));
   s.done.resize(n);
   for (auto& d : s.done) {
     d.type = r.get_str();
@@ -125,39 +126,64 @@ Experiment::Experiment(const ParamSet& ps, std::string out_dir, Log& log) : Expe
   e_.init();
 }
 
-Experiment Experiment::resume(const ParamSet& ps, std::string out_dir, Log& log) {
-  Experiment x = load(ps, out_dir, "checkpoint.bin", log);
+Experiment Experiment::resume(const ParamSet& ps, std::string out_dir, Log& log, const std::string& name) {
+  Experiment x = load(ps, out_dir, name, log);
   for (const char* f : {"timeseries.csv", "trajectory.csv"})
     truncate_rows_after((fs::path(out_dir) / f).string(), x.e_.step_count);
-  log.info("resumed at step {} (stage {} of {}, {} steps into it)", x.e_.step_count, x.st_.stage + 1, ps.stages.size(),
-           x.st_.stage_step);
+  log.info("resumed at step {} from {} (stage {} of {}, {} steps into it)", x.e_.step_count, name, x.st_.stage + 1,
+           ps.stages.size(), x.st_.stage_step);
   return x;
 }
 
 Experiment Experiment::load(const ParamSet& ps, std::string out_dir, const std::string& name, Log& log) {
-  Experiment x(ps, out_dir, log, true);
-  const auto data = read_file((fs::path(out_dir) / name).string());
-  BinaryReader r(data);
-  if (r.get<std::uint64_t>() != checkpoint_magic) throw std::runtime_error(name + ": not a crumble checkpoint");
-  x.e_.load(r);
-  get_state(r, x.st_);
-  if (x.st_.begun) {
-    x.stage_ = make_stage(ps.stages.at(static_cast<std::size_t>(x.st_.stage)).type);
-    x.stage_->load(r);
+  const std::string path = (fs::path(out_dir) / name).string();
+  return decode(ps, std::move(out_dir), read_file(path), path, log);
+}
+
+Experiment Experiment::decode(const ParamSet& ps, std::string out_dir, const std::vector<char>& file,
+                              const std::string& name, Log& log) {
+  const auto data = open_checkpoint(file, name);
+  Experiment x(ps, std::move(out_dir), log, true);
+  try {
+    BinaryReader r(data);
+    x.e_.load(r);
+    get_state(r, x.st_);
+    // The stages it has done and the one it is in must be those of the config.
+    const auto nst = static_cast<std::int32_t>(ps.stages.size());
+    if (x.st_.stage < 0 || x.st_.stage > nst || (x.st_.stage == nst && x.st_.begun))
+      throw std::runtime_error(fmt::format("stage index {} but the config has {} stages", x.st_.stage, nst));
+    if (x.st_.done.size() != static_cast<std::size_t>(x.st_.stage))
+      throw std::runtime_error(fmt::format("{} stage records for stage index {}", x.st_.done.size(), x.st_.stage));
+    for (std::size_t k = 0; k < x.st_.done.size(); ++k)
+      if (x.st_.done[k].type != ps.stages[k].type)
+        throw std::runtime_error(fmt::format("stage {} was '{}' but the config says '{}'", k + 1, x.st_.done[k].type,
+                                             ps.stages[k].type));
+    for (const auto& [a, b] : x.st_.initial)
+      if (a < 0 || b < 0 || static_cast<std::size_t>(a) >= x.e_.p.size() || static_cast<std::size_t>(b) >= x.e_.p.size())
+        throw std::runtime_error("contact ids out of range");
+    if (x.st_.begun) {
+      x.stage_ = make_stage(ps.stages.at(static_cast<std::size_t>(x.st_.stage)).type);
+      x.stage_->load(r);
+    }
+    const auto npvd = r.get<std::uint64_t>();
+    for (std::uint64_t k = 0; k < npvd; ++k) {
+      const double t = r.get<double>();
+      x.pvd_.emplace_back(t, r.get_str());
+    }
+    if (!r.at_end()) throw std::runtime_error("trailing data after the state");
+  } catch (const CheckpointError&) {
+    throw;
+  } catch (const std::exception& err) {
+    const std::string what = err.what();
+    throw CheckpointError(fmt::format("{}: {}{}", name, what.rfind("inconsistent", 0) == 0 ? "" : "inconsistent content: ",
+                                      what));
   }
-  const auto npvd = r.get<std::uint64_t>();
-  for (std::uint64_t k = 0; k < npvd; ++k) {
-    const double t = r.get<double>();
-    x.pvd_.emplace_back(t, r.get_str());
-  }
-  if (!r.at_end()) throw std::runtime_error(name + ": trailing data");
   x.dt_reason = fmt::format("dt = {:.6g} s (from checkpoint)", x.e_.set.dt);
   return x;
 }
 
 void Experiment::write_checkpoint(const std::string& name) {
   BinaryWriter w;
-  w.put(checkpoint_magic);
   e_.save(w);
   put_state(w, st_);
   if (st_.begun) stage_->save(w);
@@ -166,7 +192,9 @@ void Experiment::write_checkpoint(const std::string& name) {
     w.put(t);
     w.put_str(f);
   }
-  write_file_atomic((fs::path(out_) / name).string(), w.buf);
+  // The newest periodic checkpoint keeps the one before it as checkpoint.prev.bin.
+  write_file_atomic((fs::path(out_) / name).string(), seal_checkpoint(w.buf),
+                    name == "checkpoint.bin" ? (fs::path(out_) / "checkpoint.prev.bin").string() : "");
 }
 
 ContactParams Experiment::stage_contact(const StageConfig& sc) const {
@@ -344,6 +372,16 @@ int Experiment::run(std::int64_t max_steps) {
         st_.stage_wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_stage).count();
         st_.wall_before += wall_now();
         return 0;
+      }
+      // SIGTERM / SIGINT: the step is done; keep it in a checkpoint and stop.
+      if (const int sig = stop_requested()) {
+        st_.stage_wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_stage).count();
+        st_.wall_before += wall_now();
+        write_checkpoint("checkpoint.bin");
+        log_.info("{} received: checkpoint written at step {} (stage {}, {} steps into it)", signal_name(sig),
+                  e_.step_count, sc.type, st_.stage_step);
+        log_.info("interrupted at step {}; continue with crumble run --resume {}", e_.step_count, out_);
+        return 128 + sig;
       }
       if (stage_->done(x, sc, reason)) break;
       ++taken;

@@ -17,16 +17,23 @@ class Experiment {
  public:
   // Fresh run: builds the engine from the config (sample grid or particle file).
   Experiment(const ParamSet& ps, std::string out_dir, Log& log);
-  // Resume from out_dir/checkpoint.bin.
-  static Experiment resume(const ParamSet& ps, std::string out_dir, Log& log);
-  // Loads a named checkpoint of out_dir (e.g. checkpoint_end_fracture.bin), nothing else.
+  // Resume from out_dir/NAME (checkpoint.bin, or checkpoint.prev.bin, the one before it).
+  static Experiment resume(const ParamSet& ps, std::string out_dir, Log& log, const std::string& name = "checkpoint.bin");
+  // Loads a named checkpoint of out_dir (e.g. checkpoint_end_fracture.bin), nothing else:
+  // no file is written. Throws CheckpointError (io/checkpoint.hpp) naming the file and
+  // what is wrong with it: damaged, truncated, foreign, newer format, or content that
+  // does not fit the config (other stages).
   static Experiment load(const ParamSet& ps, std::string out_dir, const std::string& name, Log& log);
+  // The same from the file's bytes (`name` for messages).
+  static Experiment decode(const ParamSet& ps, std::string out_dir, const std::vector<char>& file,
+                           const std::string& name, Log& log);
   // Recomputes the crack analysis with the current analysis.* parameters and rewrites
   // summary.json and crack_map.png (for `crumble analyze`).
   void reanalyze();
   // Runs the remaining stages, or at most max_steps steps of them (>= 0), after which a
   // later call goes on exactly where this one stopped. Returns 0, or 1 after a blow-up
-  // (message logged).
+  // (message logged), or 128 + signal after a stop request (core/stop_request.hpp): the
+  // current step is finished and written to checkpoint.bin first.
   int run(std::int64_t max_steps = -1);
   // All stages done.
   bool finished() const { return st_.stage >= static_cast<std::int32_t>(ps_.stages.size()); }
