@@ -54,6 +54,7 @@ struct ParamSet {
   std::map<std::string, ParamValue> values;  // global keys, defaults filled in
   std::vector<StageConfig> stages;
   std::string base_dir;                      // directory of the config file (for relative paths)
+  std::map<std::string, std::string> origin; // where a global key was set: "FILE:LINE" or "--set KEY"
 
   double real(const std::string& k) const;
   std::int64_t integer(const std::string& k) const;
@@ -62,6 +63,11 @@ struct ParamSet {
   std::array<double, 2> range(const std::string& k) const;
   bool is_auto(const std::string& k) const;
   void set(const std::string& k, ParamValue v) { values[k] = std::move(v); }
+  // "FILE:LINE: " (or "--set KEY: ") of a key for messages, "" for a default.
+  std::string where(const std::string& k) const {
+    const auto it = origin.find(k);
+    return it == origin.end() ? std::string() : it->second + ": ";
+  }
 };
 
 // Renders a value as a TOML literal.

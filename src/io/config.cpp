@@ -119,6 +119,7 @@ ParamSet parse_config(const std::string& text, const std::string& src, const std
       const ParamSpec* spec = find_param(full);
       if (!spec || full.rfind("stage.", 0) == 0) throw ConfigError(unknown_key_message(line_of(v, src), full, ""));
       ps.values[full] = check_value(*spec, from_node(v, line_of(v, src), full), line_of(v, src));
+      ps.origin[full] = line_of(v, src);
     }
   }
   return ps;
@@ -166,6 +167,7 @@ void apply_override(ParamSet& ps, const std::string& assignment) {
     return;
   }
   ps.values[key] = check_value(*spec, v, where);
+  ps.origin[key] = where;
 }
 
 std::string to_toml(const ParamSet& ps) {

@@ -1,6 +1,8 @@
 #include "io/particle_csv.hpp"
 
 #include <array>
+#include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -26,9 +28,14 @@ std::vector<std::string> split(const std::string& line) {
 }
 }  // namespace
 
-Particles read_particle_csv(const std::string& path, double rho) {
+Particles read_particle_csv(const std::string& path, double rho, std::vector<std::size_t>* lines) {
   std::ifstream in(path);
-  if (!in) throw ConfigError(fmt::format("particle file '{}' cannot be opened", path));
+  if (!in) throw ConfigError(fmt::format("particle file '{}' cannot be opened: {}", path, std::strerror(errno)));
+  return parse_particle_csv(in, path, rho, lines);
+}
+
+Particles parse_particle_csv(std::istream& in, const std::string& path, double rho, std::vector<std::size_t>* lines) {
+  if (lines) lines->clear();
   std::string line;
   if (!std::getline(in, line)) throw ConfigError(fmt::format("{}:1: particle file is empty", path));
   const auto header = split(line);
@@ -74,6 +81,7 @@ Particles read_particle_csv(const std::string& path, double rho) {
       else throw ConfigError(fmt::format("{}:{}: group '{}' must be 0/free, 1/fixed or 2/rigid", path, lineno, s));
     }
     p.add(v[0], v[1], v[2], v[3], v[4], v[5], g, rho, static_cast<std::int64_t>(p.size()));
+    if (lines) lines->push_back(lineno);
   }
   if (p.size() == 0) throw ConfigError(fmt::format("{}: no particles after the header", path));
   return p;

@@ -99,17 +99,7 @@ Experiment::Experiment(const ParamSet& ps, std::string out_dir, Log& log, bool) 
 
 Experiment::Experiment(const ParamSet& ps, std::string out_dir, Log& log) : Experiment(ps, std::move(out_dir), log, true) {
   if (ps.integer("sample.nx") > 0) {
-    SampleSpec s;
-    s.nx = static_cast<int>(ps.integer("sample.nx"));
-    s.ny = static_cast<int>(ps.integer("sample.ny"));
-    s.a0 = ps.real("sample.a0");
-    s.delta = ps.real("sample.delta");
-    s.truncation = ps.real("sample.truncation");
-    s.seed = static_cast<std::uint64_t>(ps.integer("sample.seed"));
-    s.spacing = ps.real("sample.spacing");
-    s.jitter = ps.real("sample.jitter");
-    s.hex = ps.text("sample.lattice") == "hex";
-    s.rho = ps.real("material.rho");
+    const SampleSpec s = sample_spec(ps);
     Sample smp = make_sample(s);
     e_.p = std::move(smp.p);
     e_.box = smp.box;

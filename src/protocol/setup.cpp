@@ -25,6 +25,27 @@ ContactParams contact_params(const ParamSet& ps) {
   return c;
 }
 
+SampleSpec sample_spec(const ParamSet& ps) {
+  SampleSpec s;
+  s.nx = static_cast<int>(ps.integer("sample.nx"));
+  s.ny = static_cast<int>(ps.integer("sample.ny"));
+  s.a0 = ps.real("sample.a0");
+  s.delta = ps.real("sample.delta");
+  s.truncation = ps.real("sample.truncation");
+  s.seed = static_cast<std::uint64_t>(ps.integer("sample.seed"));
+  s.spacing = ps.real("sample.spacing");
+  s.jitter = ps.real("sample.jitter");
+  s.hex = ps.text("sample.lattice") == "hex";
+  s.rho = ps.real("material.rho");
+  return s;
+}
+
+std::string particle_file_path(const ParamSet& ps) {
+  std::filesystem::path path(ps.text("particles.file"));
+  if (path.is_relative()) path = std::filesystem::path(ps.base_dir) / path;
+  return path.string();
+}
+
 std::string choose_time_step(Engine& e, const ParamSet& ps) {
   const double mean_a = std::accumulate(e.p.radius.begin(), e.p.radius.end(), 0.0) / static_cast<double>(e.p.size());
   e.set.skin = ps.real("neighbor.skin") * 2.0 * mean_a;
@@ -43,8 +64,7 @@ std::string choose_time_step(Engine& e, const ParamSet& ps) {
 std::string setup_file_case(Engine& e, const ParamSet& ps) {
   const std::string file = ps.text("particles.file");
   if (file.empty()) throw ConfigError("particles.file: a case without [sample] needs a particle file");
-  std::filesystem::path path(file);
-  if (path.is_relative()) path = std::filesystem::path(ps.base_dir) / path;
+  const std::filesystem::path path(particle_file_path(ps));
   e.p = read_particle_csv(path.string(), ps.real("material.rho"));
   e.cp = contact_params(ps);
   const auto bx = ps.range("box.x"), by = ps.range("box.y");

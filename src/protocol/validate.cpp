@@ -1,10 +1,83 @@
 #include "protocol/validate.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <numeric>
 
 #include <fmt/format.h>
 
+#include "io/particle_csv.hpp"
+#include "protocol/input_check.hpp"
+#include "protocol/sample.hpp"
+#include "protocol/setup.hpp"
+
 namespace crumble {
+
+namespace {
+// skin as choose_time_step sets it: neighbor.skin mean diameters.
+double skin_of(const ParamSet& ps, const Particles& p) {
+  const double mean_a = std::accumulate(p.radius.begin(), p.radius.end(), 0.0) / static_cast<double>(p.size());
+  return ps.real("neighbor.skin") * 2.0 * mean_a;
+}
+
+// The grid sample as the run would build it: no two powders may touch and every powder
+// lies inside the box (section 3: "no two touching").
+void check_grid(const ParamSet& ps) {
+  const SampleSpec s = sample_spec(ps);
+  const double sigma = 0.01 * s.delta * s.a0;
+  const double amax = s.a0 + s.truncation * sigma;
+  const double pitch = s.spacing * 2.0 * amax;
+  const double jmax = 0.5 * (pitch - 2.0 * amax);
+  if (s.jitter * pitch > 0.999 * jmax)
+    throw ConfigError(fmt::format(
+        "{}sample.jitter = {:g} is more than the gap between the grid's powders allows: with sample.spacing = {:g} "
+        "the offset must stay below 0.5 (1 - 1/spacing) = {:.4g} of the pitch, or neighbours could overlap (the "
+        "sample would silently use less); lower sample.jitter or raise sample.spacing",
+        ps.where("sample.jitter"), s.jitter, s.spacing, 0.999 * jmax / pitch));
+  const Sample smp = make_sample(s);
+  PlacementRules r;
+  r.max_overlap = 0.0;
+  r.closed_y = true;
+  r.skin = skin_of(ps, smp.p);
+  r.limit_name = "none (the grid sample starts with no two powders touching)";
+  r.name = [&](std::size_t k) {
+    return fmt::format("grid sample row {}, column {}", k / static_cast<std::size_t>(s.nx) + 1,
+                       k % static_cast<std::size_t>(s.nx) + 1);
+  };
+  r.hint = fmt::format("the sample.* parameters (spacing = {:g}, jitter = {:g}, lattice = {}, delta = {:g}, "
+                       "truncation = {:g}) give an impossible start: raise sample.spacing or lower sample.jitter{}",
+                       s.spacing, s.jitter, s.hex ? "hex" : "square", s.delta, s.truncation,
+                       s.hex ? " (the hexagonal grid's diagonal neighbours need jitter below 0.37 (1 - 1/spacing))" : "");
+  check_placement(smp.p, smp.box, r);
+}
+
+void check_file(const ParamSet& ps) {
+  const std::string path = particle_file_path(ps);
+  std::vector<std::size_t> lines;
+  const Particles p = read_particle_csv(path, ps.real("material.rho"), &lines);
+  const auto bx = ps.range("box.x"), by = ps.range("box.y");
+  if (!(bx[0] < bx[1]))
+    throw ConfigError(fmt::format("{}box.x = [{}, {}]: needs [lo, hi] with lo < hi for a particle-file case",
+                                  ps.where("box.x"), bx[0], bx[1]));
+  if (!(by[0] < by[1]))
+    throw ConfigError(fmt::format("{}box.y = [{}, {}]: needs [lo, hi] with lo < hi for a particle-file case",
+                                  ps.where("box.y"), by[0], by[1]));
+  const bool closed = ps.flag("box.y_walls");
+  const Box box{bx[0], bx[1], by[0], by[1], !closed};
+  const double limit = ps.real("output.max_overlap");
+  PlacementRules r;
+  r.max_overlap = limit;
+  r.closed_y = closed;
+  r.skin = skin_of(ps, p);
+  r.limit_name = fmt::format("output.max_overlap = {:g}, the blow-up limit", limit);
+  const std::string file = std::filesystem::path(path).filename().string();
+  r.name = [&, path](std::size_t k) { return fmt::format("{}:{}", path, lines[k]); };
+  r.hint = fmt::format("the run would stop as a blow-up; fix {} (box: {}box.x = [{:g}, {:g}], {}box.y = [{:g}, {:g}], "
+                       "y_walls = {})",
+                       file, ps.where("box.x"), bx[0], bx[1], ps.where("box.y"), by[0], by[1], closed);
+  check_placement(p, box, r);
+}
+}  // namespace
 
 void validate_case(const ParamSet& ps) {
   if (ps.stages.empty()) throw ConfigError("no [[stage]] given; nothing to run");
@@ -36,6 +109,9 @@ void validate_case(const ParamSet& ps) {
                                     "diameters and a free core: need ny >= {}",
                                     ny, layer, static_cast<int>(std::ceil(2.0 * layer + 3.0))));
   }
+  // The powders themselves: placements the run could not survive.
+  if (grid) check_grid(ps);
+  else check_file(ps);
 }
 
 }  // namespace crumble
