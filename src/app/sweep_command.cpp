@@ -19,6 +19,7 @@
 
 #include "app/commands.hpp"
 #include "core/parameters.hpp"
+#include "core/stop_request.hpp"
 #include "protocol/sweep.hpp"
 
 namespace crumble {
@@ -26,6 +27,13 @@ namespace crumble {
 namespace fs = std::filesystem;
 
 namespace {
+std::string point_status(bool todo, int rc) {
+  if (!todo) return "already done";
+  if (rc == 0) return "done";
+  if (rc > 128 && stop_requested()) return fmt::format("stopped by {} (checkpoint kept; the next sweep resumes it)", signal_name(rc - 128));
+  return fmt::format("FAILED (exit {})", rc);
+}
+
 std::string self_exe() { return fs::canonical("/proc/self/exe").string(); }
 
 void local_pool(const SweepPlan& plan, const std::string& exe) {
@@ -40,15 +48,14 @@ void local_pool(const SweepPlan& plan, const std::string& exe) {
         std::size_t k;
         {
           std::lock_guard<std::mutex> g(m);
-          if (next >= plan.points.size()) return;
+          if (next >= plan.points.size() || stop_requested()) return;  // after a stop request: no new runs
           k = next++;
         }
         const auto& pt = plan.points[k];
         const bool todo = !run_arguments(plan, pt, exe).empty();
         const int rc = run_point(plan, pt, exe);
         std::lock_guard<std::mutex> g(m);
-        fmt::print(stderr, "[sweep] {} {} ({}/{})\n", pt.name, !todo ? "already done" : rc == 0 ? "done" : fmt::format("FAILED (exit {})", rc),
-                   k + 1, plan.points.size());
+        fmt::print(stderr, "[sweep] {} {} ({}/{})\n", pt.name, point_status(todo, rc), k + 1, plan.points.size());
       }
     });
   for (auto& w : workers) w.join();
@@ -61,37 +68,40 @@ void mpi_queue(const SweepPlan& plan, const std::string& exe, int rank, int size
   const int n = static_cast<int>(plan.points.size());
   if (rank != 0) {
     for (;;) {
-      int dummy = 0, job = -1;
-      MPI_Send(&dummy, 1, MPI_INT, 0, tag_request, MPI_COMM_WORLD);
+      int stopping = stop_requested() ? 1 : 0, job = -1;  // a stopping rank asks for nothing more
+      MPI_Send(&stopping, 1, MPI_INT, 0, tag_request, MPI_COMM_WORLD);
       MPI_Recv(&job, 1, MPI_INT, 0, tag_job, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       if (job < 0) return;
+      const bool todo = !run_arguments(plan, plan.points[job], exe).empty();
       const int rc = run_point(plan, plan.points[job], exe);
-      fmt::print(stderr, "[sweep rank {}] {} {}\n", rank, plan.points[job].name, rc == 0 ? "done" : "FAILED");
+      fmt::print(stderr, "[sweep rank {}] {} {}\n", rank, plan.points[job].name, point_status(todo, rc));
     }
   }
   // Rank 0: serve requests while running points itself in a child process.
   int next = 0, stopped = 0;
   std::thread own;
   std::atomic<bool> own_busy{false};
-  while (stopped < size - 1 || next < n || own_busy) {
+  // After a stop request no new point is handed out (the ranks are told to stop).
+  while (stopped < size - 1 || (next < n && !stop_requested()) || own_busy) {
     int flag = 0;
     MPI_Status st;
     MPI_Iprobe(MPI_ANY_SOURCE, tag_request, MPI_COMM_WORLD, &flag, &st);
     if (flag) {
-      int dummy;
-      MPI_Recv(&dummy, 1, MPI_INT, st.MPI_SOURCE, tag_request, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      int job = next < n ? next++ : -1;
+      int stopping = 0;
+      MPI_Recv(&stopping, 1, MPI_INT, st.MPI_SOURCE, tag_request, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      int job = next < n && !stopping && !stop_requested() ? next++ : -1;
       if (job < 0) ++stopped;
       MPI_Send(&job, 1, MPI_INT, st.MPI_SOURCE, tag_job, MPI_COMM_WORLD);
       continue;
     }
-    if (!own_busy && next < n) {
+    if (!own_busy && next < n && !stop_requested()) {
       if (own.joinable()) own.join();
       const int job = next++;
       own_busy = true;
       own = std::thread([&, job] {
+        const bool todo = !run_arguments(plan, plan.points[job], exe).empty();
         const int rc = run_point(plan, plan.points[job], exe);
-        fmt::print(stderr, "[sweep rank 0] {} {}\n", plan.points[job].name, rc == 0 ? "done" : "FAILED");
+        fmt::print(stderr, "[sweep rank 0] {} {}\n", plan.points[job].name, point_status(todo, rc));
         own_busy = false;
       });
       continue;
@@ -115,6 +125,7 @@ void make_figures(const std::string& out) {
 }  // namespace
 
 int sweep_command(const std::string& file, const std::string& out, bool figures) {
+  install_stop_handlers();  // SIGTERM / SIGINT: passed on to the runs (run_point), no new runs
   int rank = 0, size = 1;
 #ifdef CRUMBLE_HAVE_MPI
   const bool under_mpi = std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE");
@@ -149,7 +160,16 @@ int sweep_command(const std::string& file, const std::string& out, bool figures)
 #else
     local_pool(plan, exe);
 #endif
-    if (rank == 0) {
+    if (const int sig = stop_requested()) {
+      // Tables and figures wait for a complete sweep; the same command finishes it.
+      std::size_t done = 0;
+      for (const auto& pt : plan.points) done += fs::exists(fs::path(plan.out) / pt.name / "summary.json");
+      if (rank == 0)
+        fmt::print(stderr, "[sweep] interrupted by {}: {} of {} runs done, the others keep their checkpoints; run the "
+                           "same sweep command again to finish only what is missing\n",
+                   signal_name(sig), done, plan.points.size());
+      rc = 128 + sig;
+    } else if (rank == 0) {
       write_sweep_tables(plan);
       fmt::print(stderr, "[sweep] tables: {0}/sweep.csv, {0}/breakpoints.csv\n", plan.out);
       if (figures) make_figures(plan.out);

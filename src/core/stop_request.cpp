@@ -1,5 +1,6 @@
 #include "core/stop_request.hpp"
 
+#include <pthread.h>
 #include <signal.h>
 #include <time.h>
 
@@ -49,6 +50,13 @@ void install_stop_handlers() {
   sa.sa_flags = SA_RESTART;
   sigaction(SIGTERM, &sa, nullptr);
   sigaction(SIGINT, &sa, nullptr);
+  // A parent (the sweep) may start us with them blocked; a signal pending since then is
+  // handled now.
+  sigset_t both;
+  sigemptyset(&both);
+  sigaddset(&both, SIGTERM);
+  sigaddset(&both, SIGINT);
+  pthread_sigmask(SIG_UNBLOCK, &both, nullptr);
 }
 
 int stop_requested() { return g_signal; }

@@ -11,7 +11,7 @@ namespace crumble {
 
 inline constexpr double stop_repeat_window = 0.5;  // [s]
 
-// Installs the handlers for SIGTERM and SIGINT (idempotent).
+// Installs the handlers for SIGTERM and SIGINT (idempotent) and unblocks both.
 void install_stop_handlers();
 // The signal that asked for a stop, or 0.
 int stop_requested();

@@ -1,6 +1,8 @@
 #include "io/snapshot.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <stdexcept>
 
@@ -10,11 +12,22 @@ namespace crumble {
 
 namespace {
 struct File {
-  explicit File(const std::string& path) : f(std::fopen(path.c_str(), "w")) {
-    if (!f) throw std::runtime_error(fmt::format("cannot write '{}'", path));
+  explicit File(const std::string& p) : f(std::fopen(p.c_str(), "w")), path(p) {
+    if (!f) throw std::runtime_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
   }
-  ~File() { std::fclose(f); }
+  ~File() {
+    if (f) std::fclose(f);
+  }
+  // Closes; a failed write anywhere before (e.g. a full disk) is reported here.
+  void finish() {
+    const bool bad = std::ferror(f) != 0;
+    const int err = errno;
+    const int rc = std::fclose(f);
+    f = nullptr;
+    if (bad || rc != 0) throw std::runtime_error(fmt::format("cannot write '{}': {}", path, std::strerror(bad ? err : errno)));
+  }
   std::FILE* f;
+  std::string path;
 };
 
 template <class F>
@@ -50,6 +63,7 @@ void write_vtu(const std::string& path, const Particles& p, const SnapshotFields
   data_array(f, "Int32", "contacts", 1, n, [&](std::size_t i) { return fmt::format("{}", sf.contacts.empty() ? 0 : sf.contacts[i]); });
   data_array(f, "Int32", "broken", 1, n, [&](std::size_t i) { return fmt::format("{}", sf.broken.empty() ? 0 : sf.broken[i]); });
   fmt::print(f, "      </PointData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
+  out.finish();
 }
 
 void write_lammps_dump(const std::string& path, const Particles& p, const Box& box, const SnapshotFields& sf,
@@ -72,6 +86,7 @@ void write_lammps_dump(const std::string& path, const Particles& p, const Box& b
     fmt::print(f, "{} {} {:.17g} {:.17g} 0 {:.10g} {:.17g} {:.17g} {:.17g} {} {}\n", p.id[i], int(p.group[i]) + 1, p.x[i],
                p.y[i], p.radius[i], p.vx[i], p.vy[i], p.omega[i], sf.contacts.empty() ? 0 : sf.contacts[i],
                sf.broken.empty() ? 0 : sf.broken[i]);
+  out.finish();
 }
 
 }  // namespace crumble

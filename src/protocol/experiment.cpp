@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -40,6 +42,18 @@ void truncate_rows_after(const std::string& path, std::int64_t step) {
     if (first || std::stoll(line.substr(0, line.find(','))) <= step) out += line + "\n";
     first = false;
   }
+  in.close();
+  std::ofstream(path, std::ios::trunc) << out;
+}
+
+// Keeps the header and the first `rows` rows: timeseries.csv as it was when the
+// checkpoint was written (a stage's first row has the step of the previous stage's end,
+// so steps alone cannot tell it apart).
+void truncate_rows_to(const std::string& path, std::uint64_t rows) {
+  std::ifstream in(path);
+  if (!in) return;
+  std::string line, out;
+  for (std::uint64_t k = 0; k <= rows && std::getline(in, line); ++k) out += line + "\n";
   in.close();
   std::ofstream(path, std::ios::trunc) << out;
 }
@@ -118,8 +132,8 @@ Experiment::Experiment(const ParamSet& ps, std::string out_dir, Log& log) : Expe
 
 Experiment Experiment::resume(const ParamSet& ps, std::string out_dir, Log& log, const std::string& name) {
   Experiment x = load(ps, out_dir, name, log);
-  for (const char* f : {"timeseries.csv", "trajectory.csv"})
-    truncate_rows_after((fs::path(out_dir) / f).string(), x.e_.step_count);
+  truncate_rows_to((fs::path(out_dir) / "timeseries.csv").string(), x.ts_rows_);
+  truncate_rows_after((fs::path(out_dir) / "trajectory.csv").string(), x.e_.step_count);
   log.info("resumed at step {} from {} (stage {} of {}, {} steps into it)", x.e_.step_count, name, x.st_.stage + 1,
            ps.stages.size(), x.st_.stage_step);
   return x;
@@ -160,6 +174,7 @@ Experiment Experiment::decode(const ParamSet& ps, std::string out_dir, const std
       const double t = r.get<double>();
       x.pvd_.emplace_back(t, r.get_str());
     }
+    x.ts_rows_ = r.get<std::uint64_t>();
     if (!r.at_end()) throw std::runtime_error("trailing data after the state");
   } catch (const CheckpointError&) {
     throw;
@@ -182,6 +197,7 @@ void Experiment::write_checkpoint(const std::string& name) {
     w.put(t);
     w.put_str(f);
   }
+  w.put(ts_rows_);
   // The newest periodic checkpoint keeps the one before it as checkpoint.prev.bin.
   write_file_atomic((fs::path(out_) / name).string(), seal_checkpoint(w.buf),
                     name == "checkpoint.bin" ? (fs::path(out_) / "checkpoint.prev.bin").string() : "");
@@ -236,6 +252,9 @@ void Experiment::timeseries_row(const StageConfig& sc) {
                    wall ? e_.walls.back().y : NAN, -e_.rigid.fx, normal, ke, e_.touching,
                    stage_ && stage_->analyze_at_end() ? broken_now(nullptr) : 0,
                    2.0 * static_cast<double>(e_.touching) / static_cast<double>(e_.p.size()));
+  f.flush();
+  if (!f) throw std::runtime_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
+  ++ts_rows_;
 }
 
 void Experiment::write_snapshot(const std::string& tag) {
@@ -252,6 +271,9 @@ void Experiment::write_snapshot(const std::string& tag) {
   pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
   for (const auto& [t, file] : pvd_) pvd << fmt::format("    <DataSet timestep=\"{:.10g}\" file=\"{}\"/>\n", t, file);
   pvd << "  </Collection>\n</VTKFile>\n";
+  pvd.flush();
+  if (!pvd) throw std::runtime_error(fmt::format("cannot write '{}': {}", (fs::path(out_) / "snapshots.pvd").string(),
+                                                 std::strerror(errno)));
 }
 
 void Experiment::end_stage(const StageConfig& sc, const std::string& reason) {
@@ -321,7 +343,8 @@ void Experiment::write_summary(double wall_total) {
       .num("six_contact_fraction", st_.six_fraction >= 0 ? st_.six_fraction : NAN)
       .raw("parameters", params.text());
   for (const auto& [k, v] : analysis_items_) j.raw(k, v);
-  std::ofstream(fs::path(out_) / "summary.json") << j.text(2) << "\n";
+  const std::string text = j.text(2) + "\n";
+  write_file_atomic((fs::path(out_) / "summary.json").string(), std::vector<char>(text.begin(), text.end()));
 }
 
 int Experiment::run(std::int64_t max_steps) {

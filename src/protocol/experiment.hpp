@@ -64,6 +64,7 @@ class Experiment {
   std::unique_ptr<Stage> stage_;  // the current stage, while one runs
   std::vector<std::pair<double, std::string>> pvd_;  // (time, file) of snapshots
   std::vector<std::pair<std::string, std::string>> analysis_items_;
+  std::uint64_t ts_rows_ = 0;  // rows written to timeseries.csv (kept in checkpoints)
 };
 
 }  // namespace crumble

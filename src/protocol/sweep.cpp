@@ -1,10 +1,13 @@
 #include "protocol/sweep.hpp"
 
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <fcntl.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,12 +15,14 @@
 #include <random>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include "analysis/breakpoint.hpp"
 #include "core/parameters.hpp"
+#include "core/stop_request.hpp"
 
 extern char** environ;
 
@@ -92,6 +97,9 @@ SweepPlan load_sweep(const std::string& path, const std::string& out_override) {
   if (seeds.empty()) seeds = {1};
   for (double c : chis)
     if (c < 0 || c > 50) throw ConfigError(fmt::format("{}: chi = {} is out of range [0, 50] %", path, c));
+  for (double s : seeds)
+    if (!(s >= 0 && s <= 9e18) || s != std::floor(s))
+      throw ConfigError(fmt::format("{}: seed {} must be a whole number in [0, 9e18]", path, s));
   for (double d : deltas)
     if (d < 0 || d > 30) throw ConfigError(fmt::format("{}: delta = {} is out of range [0, 30] %", path, d));
   plan.threads_per_run = static_cast<int>(t["threads_per_run"].value_or(1));
@@ -143,13 +151,36 @@ int run_point(const SweepPlan& plan, const SweepPoint& pt, const std::string& ex
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
+  // Each run in its own process group: a Ctrl-C at the terminal reaches the sweep only,
+  // which passes a stop request on once (core/stop_request.hpp).
+  posix_spawnattr_t at;
+  posix_spawnattr_init(&at);
+  // It starts with SIGTERM and SIGINT blocked and unblocks them once its handlers are
+  // in place, so a stop passed on at once is not lost (nor fatal) while it starts up.
+  sigset_t mask;
+  pthread_sigmask(SIG_SETMASK, nullptr, &mask);
+  sigaddset(&mask, SIGTERM);
+  sigaddset(&mask, SIGINT);
+  posix_spawnattr_setsigmask(&at, &mask);
+  posix_spawnattr_setflags(&at, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK);
+  posix_spawnattr_setpgroup(&at, 0);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, exe.c_str(), &fa, &at, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
+  posix_spawnattr_destroy(&at);
   if (rc != 0) return 127;
+  register_child(pid);
   int st = 0;
-  waitpid(pid, &st, 0);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : 128;
+  bool passed_on = false;
+  for (pid_t w; (w = waitpid(pid, &st, WNOHANG)) == 0 || (w < 0 && errno == EINTR);) {
+    if (const int sig = stop_requested(); sig && !passed_on) {
+      ::kill(pid, sig);  // the run finishes its step, writes a checkpoint and exits 128 + sig
+      passed_on = true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  unregister_child(pid);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : WIFSIGNALED(st) ? 128 + WTERMSIG(st) : 128;
 }
 
 void write_sweep_tables(const SweepPlan& plan) {

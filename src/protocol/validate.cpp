@@ -72,7 +72,7 @@ void check_file(const ParamSet& ps) {
   r.limit_name = fmt::format("output.max_overlap = {:g}, the blow-up limit", limit);
   const std::string file = std::filesystem::path(path).filename().string();
   r.name = [&, path](std::size_t k) { return fmt::format("{}:{}", path, lines[k]); };
-  r.hint = fmt::format("the run would stop as a blow-up; fix {} (box: {}box.x = [{:g}, {:g}], {}box.y = [{:g}, {:g}], "
+  r.hint = fmt::format("fix {} (box: {}box.x = [{:g}, {:g}], {}box.y = [{:g}, {:g}], "
                        "y_walls = {})",
                        file, ps.where("box.x"), bx[0], bx[1], ps.where("box.y"), by[0], by[1], closed);
   check_placement(p, box, r);
