@@ -20,7 +20,7 @@ for t in "${targets[@]}"; do
   work="build/fuzz/corpus_$t"
   mkdir -p "$work"
   echo "fuzz_$t: ${secs} s"
-  build/fuzz/fuzz_$t "$work" "fuzz/corpus/$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
+  build/fuzz/fuzz/fuzz_$t "$work" "fuzz/corpus/$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
     -max_len=16384 -print_final_stats=1 -artifact_prefix="build/fuzz/artifacts/${t}-" 2>build/fuzz/fuzz_$t.log ||
     { tail -60 build/fuzz/fuzz_$t.log; echo "fuzz_$t FAILED (input in build/fuzz/artifacts/)"; exit 1; }
   grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb" build/fuzz/fuzz_$t.log | tr '\n' ' '

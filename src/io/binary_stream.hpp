@@ -69,7 +69,7 @@ class BinaryReader {
     const auto n = get<std::uint64_t>();
     if (n > (buf_.size() - pos_) / sizeof(T)) fail();
     v.resize(n);
-    std::memcpy(static_cast<void*>(v.data()), buf_.data() + pos_, n * sizeof(T));
+    if (n > 0) std::memcpy(static_cast<void*>(v.data()), buf_.data() + pos_, n * sizeof(T));  // data() may be null
     pos_ += n * sizeof(T);
   }
   std::string get_str() {
