@@ -1,6 +1,8 @@
 #include "io/snapshot.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -11,15 +13,27 @@ namespace crumble {
 
 namespace {
 struct File {
-  explicit File(const std::string& path) : f(std::fopen(path.c_str(), "wb")) {
-    if (!f) throw std::runtime_error(fmt::format("cannot write '{}'", path));
+  explicit File(const std::string& p) : f(std::fopen(p.c_str(), "wb")), path(p) {
+    if (!f) throw std::runtime_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
   }
-  ~File() { std::fclose(f); }
+  ~File() {
+    if (f) std::fclose(f);
+  }
   void write(const void* data, std::size_t n) {
-    if (n && std::fwrite(data, 1, n, f) != n) throw std::runtime_error("snapshot: write failed (disk full?)");
+    if (n && std::fwrite(data, 1, n, f) != n)
+      throw std::runtime_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
   }
   void write(const fmt::memory_buffer& b) { write(b.data(), b.size()); }
+  // Closes; a failed write anywhere before (e.g. a full disk) is reported here.
+  void finish() {
+    const bool bad = std::ferror(f) != 0;
+    const int err = errno;
+    const int rc = std::fclose(f);
+    f = nullptr;
+    if (bad || rc != 0) throw std::runtime_error(fmt::format("cannot write '{}': {}", path, std::strerror(bad ? err : errno)));
+  }
   std::FILE* f;
+  std::string path;
 };
 
 // One VTU data array: its header attributes and the values as raw bytes.
@@ -134,6 +148,7 @@ void write_vtu(const std::string& path, const Particles& p, const SnapshotFields
   }
   fmt::format_to(out, "</VTKFile>\n");
   f.write(b);
+  f.finish();
 }
 
 void write_lammps_dump(const std::string& path, const Particles& p, const Box& box, const SnapshotFields& sf,
@@ -156,6 +171,7 @@ void write_lammps_dump(const std::string& path, const Particles& p, const Box& b
     fmt::print(f, "{} {} {:.17g} {:.17g} 0 {:.10g} {:.17g} {:.17g} {:.17g} {} {}\n", p.id[i] + 1, int(p.group[i]) + 1, p.x[i],
                p.y[i], p.radius[i], p.vx[i], p.vy[i], p.omega[i], sf.contacts.empty() ? 0 : sf.contacts[i],
                sf.broken.empty() ? 0 : sf.broken[i]);
+  out.finish();
 }
 
 }  // namespace crumble

@@ -28,8 +28,9 @@ fs::path scratch(const std::string& name) {
 
 // Three powders in a periodic 2 x 1 mm box: A moves at 1 m/s in +x, B (fixed group)
 // and C (rigid group) rest. 1000 steps of 1 us, a snapshot every 20 us: 50 frames.
-fs::path three_powder_run() {
-  const fs::path d = scratch("three");
+// Each test gets its own directory: ctest runs the tests of this file in parallel.
+fs::path three_powder_run(const std::string& name) {
+  const fs::path d = scratch("three_" + name);
   std::ofstream(d / "three.csv") << "x,y,radius,vx,vy,omega,group\n"
                                     "3.0e-4,5.0e-4,1.0e-4,1.0,0.0,0.0,0\n"
                                     "1.5e-3,2.5e-4,1.0e-4,0.0,0.0,0.0,1\n"
@@ -68,7 +69,7 @@ bool have(const char* tool) { return shell(std::string("command -v ") + tool + "
 
 TEST(MovieCommand, FramesDurationAndPixelsBySpeed) {
   if (!have("ffmpeg") || !have("ffprobe")) GTEST_SKIP() << "SKIPPED LOUDLY: ffmpeg/ffprobe not installed (apt-get install ffmpeg)";
-  const fs::path run = three_powder_run();
+  const fs::path run = three_powder_run("t1");
   const auto r = crumble::test::crumble_cli("movie " + run.string() + " --colour speed --speed-max 1 --width 400");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("[movie]"), std::string::npos) << r.out;  // the progress bar
@@ -109,7 +110,7 @@ TEST(MovieCommand, FramesDurationAndPixelsBySpeed) {
 }
 
 TEST(MovieCommand, GroupColoursAndFramesOnly) {
-  const fs::path run = three_powder_run();
+  const fs::path run = three_powder_run("t2");
   const auto r = crumble::test::crumble_cli("movie " + run.string() + " --colour group --width 400 --frames-only");
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_FALSE(fs::exists(run / "movie.mp4"));
