@@ -1,6 +1,7 @@
 // A sweep stopped by SIGTERM passes the signal to its runs, which stop cleanly with a
 // checkpoint; no new run starts; the same sweep command later finishes only what is
 // missing, and the table equals that of an uninterrupted sweep. Locally and under mpirun.
+// The runs last a second or two (fracture to strain 0.2), so the signal finds them running.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -38,7 +39,7 @@ cycles = 0.5
 gamma0 = 0.01
 [[stage]]
 type = "fracture"
-max_strain = 0.01
+max_strain = 0.2
 [output]
 timeseries_every = 1000
 checkpoint_every = 0
