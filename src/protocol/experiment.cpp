@@ -33,26 +33,13 @@ namespace {
 
 // Keeps the header and rows whose first field (a step) is <= step: output written after
 // the checkpoint we resume from is dropped, so resumed files equal uninterrupted ones.
-// A row at exactly `step` whose third field (the stage) is `next_stage` is dropped too:
-// a stage-end checkpoint precedes the next stage's first row, which the resumed run
-// writes again when it begins that stage.
-void truncate_rows_after(const std::string& path, std::int64_t step, const std::string& next_stage = {}) {
+void truncate_rows_after(const std::string& path, std::int64_t step) {
   std::ifstream in(path);
   if (!in) return;
   std::string line, out;
   bool first = true;
   while (std::getline(in, line)) {
-    bool keep = first;
-    if (!first) {
-      const auto c1 = line.find(',');
-      const std::int64_t at = std::stoll(line.substr(0, c1));
-      keep = at <= step;
-      if (keep && at == step && !next_stage.empty()) {
-        const auto c2 = line.find(',', c1 + 1), c3 = line.find(',', c2 + 1);
-        keep = line.substr(c2 + 1, c3 - c2 - 1) != next_stage;
-      }
-    }
-    if (keep) out += line + "\n";
+    if (first || std::stoll(line.substr(0, line.find(','))) <= step) out += line + "\n";
     first = false;
   }
   in.close();

@@ -193,6 +193,11 @@ void write_sweep_tables(const SweepPlan& plan) {
   csv << "chi,delta,seed,run_dir,status";
   for (const auto& k : keys) csv << "," << k;
   csv << "\n";
+  // Per (chi, Delta): mean and sample standard deviation over the seeds.
+  const std::vector<std::string> stat_keys = {"fractal_dimension", "free_area_fraction", "six_contact_fraction",
+                                              "mean_coordination", "crack_powders",       "crack_clusters",
+                                              "fragments_min_cluster", "largest_fragment_fraction"};
+  std::map<std::pair<double, double>, std::map<std::string, std::vector<double>>> vals;
   for (const auto& pt : plan.points) {
     const fs::path sum = fs::path(plan.out) / pt.name / "summary.json";
     std::string text;
@@ -205,19 +210,7 @@ void write_sweep_tables(const SweepPlan& plan) {
     csv << fmt::format("{},{},{},{},{}", pt.chi, pt.delta, pt.seed, pt.name, text.empty() ? "failed" : "done");
     for (const auto& k : keys) csv << "," << (text.empty() ? "" : json_value(text, k));
     csv << "\n";
-  }
-  // Per (chi, Delta): mean and sample standard deviation over the seeds.
-  const std::vector<std::string> stat_keys = {"fractal_dimension", "free_area_fraction", "six_contact_fraction",
-                                              "mean_coordination", "crack_powders",       "crack_clusters",
-                                              "fragments_min_cluster", "largest_fragment_fraction"};
-  std::map<std::pair<double, double>, std::map<std::string, std::vector<double>>> vals;
-  for (const auto& pt : plan.points) {
-    const fs::path sum = fs::path(plan.out) / pt.name / "summary.json";
-    if (!fs::exists(sum)) continue;
-    std::ifstream in(sum);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const std::string text = ss.str();
+    if (text.empty()) continue;
     auto& v = vals[{pt.chi, pt.delta}];
     for (const auto& k : stat_keys) {
       const std::string x = json_value(text, k);
