@@ -5,7 +5,7 @@ add_executable(crumble_tests ${CRUMBLE_TEST_SOURCES})
 target_include_directories(crumble_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crumble_tests PRIVATE crumble_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(crumble_tests PRIVATE
-  CRUMBLE_BINARY="$<TARGET_FILE:crumble>")
+  CRUMBLE_BINARY="$<TARGET_FILE:crumble>" CRUMBLE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(crumble_tests crumble)
 gtest_discover_tests(crumble_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_test(NAME FiguresSelftest COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/figures_selftest.sh)

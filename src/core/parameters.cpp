@@ -87,6 +87,8 @@ std::vector<ParamSpec> make_table() {
       integer("analysis.lost_contacts", "-", "1", 1, 100, "crack powder: lost at least this many initial contacts"),
       integer("analysis.min_cluster", "-", "7", 1, 1e6, "crack clusters smaller than this are removed"),
       integer("analysis.map_width", "px", "1600", 100, 20000, "crack map PNG width"),
+      real("analysis.progress_strain", "-", "0.01", 0.0, 100.0, "crack analysis every this much fracture strain, rows of fracture_progress.csv (0: none)"),
+      flag("analysis.progress_maps", "false", "... and a crack map at each, crack_maps/strain_S.png"),
       // stages: a free flight of given duration
       real("stage.free.duration", "s", "", 0.0, inf, "duration of the free stage", true),
       // stage 1: compression under P_e (Fig. 2 (1)), by a piston wall or homogeneously
@@ -122,6 +124,8 @@ std::vector<ParamSpec> make_table() {
       real("stage.fracture.drop_fraction", "-", "0.3", 0.0, 1.0, "fractured: shear force below this fraction of its peak"),
       real("stage.fracture.hold_strain", "-", "0.02", 0.0, 10.0, "... held over this much strain"),
       real("stage.fracture.max_strain", "-", "0.3", 0.0, 100.0, "strain limit: stop here if not fractured before", true),
+      choice("stage.fracture.end", "\"drop\"", {"drop", "strain"},
+             "drop: stop when fractured (shear-force drop) or at max_strain; strain: run to max_strain, the drop's strain recorded"),
       integer("stage.fracture.window", "steps", "2000", 1, 1e9, "shear force averaged over windows of N steps"),
       flag("stage.fracture.adhesion", "true", "adhesion on during this stage"),
   };

@@ -74,7 +74,7 @@ std::vector<char> seal_checkpoint(const std::vector<char>& content) {
   return out;
 }
 
-std::vector<char> open_checkpoint(const std::vector<char>& f, const std::string& name) {
+std::vector<char> open_checkpoint(const std::vector<char>& f, const std::string& name, std::uint32_t* version_out) {
   auto bad = [&](const std::string& what) { return CheckpointError(fmt::format("{}: {}", name, what)); };
   if (f.empty()) throw bad("empty file, not a checkpoint");
   if (f.size() < 8 || std::memcmp(f.data(), magic, 8) != 0) {
@@ -107,6 +107,7 @@ std::vector<char> open_checkpoint(const std::vector<char>& f, const std::string&
     throw bad(fmt::format("damaged: checksum mismatch (stored {:016x}, computed {:016x} over {} bytes)",
                           get<std::uint64_t>(f, f.size() - 8), checksum(f.data(), f.size() - 8), f.size() - 8));
   if (version < 2) throw bad(fmt::format("unsupported checkpoint format version {}", version));
+  if (version_out) *version_out = version;
   return {f.begin() + static_cast<std::ptrdiff_t>(checkpoint_header_size), f.end() - 8};
 }
 

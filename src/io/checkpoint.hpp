@@ -13,7 +13,8 @@
 
 namespace crumble {
 
-inline constexpr std::uint32_t checkpoint_format_version = 2;
+// 3: the fracture's peak and fractured strains in the experiment state (2 still read).
+inline constexpr std::uint32_t checkpoint_format_version = 3;
 inline constexpr std::size_t checkpoint_header_size = 24;
 
 struct CheckpointError : std::runtime_error {
@@ -23,8 +24,9 @@ struct CheckpointError : std::runtime_error {
 // Header + content + checksum.
 std::vector<char> seal_checkpoint(const std::vector<char>& content);
 // Verifies a whole checkpoint file's bytes and returns its content; `name` is used in
-// messages. Throws CheckpointError.
-std::vector<char> open_checkpoint(const std::vector<char>& file, const std::string& name);
+// messages; `version`, if given, receives the file's format version. Throws CheckpointError.
+std::vector<char> open_checkpoint(const std::vector<char>& file, const std::string& name,
+                                  std::uint32_t* version = nullptr);
 // read_file + open_checkpoint.
 std::vector<char> read_checkpoint(const std::string& path);
 

@@ -72,6 +72,8 @@ void put_state(BinaryWriter& w, const ExperimentState& s) {
   w.put(s.coordination);
   w.put(s.six_fraction);
   w.put(s.wall_before);
+  w.put(s.peak_strain);
+  w.put(s.fractured_strain);
   w.put<std::uint64_t>(s.done.size());
   for (const auto& r : s.done) {
     w.put_str(r.type);
@@ -82,7 +84,7 @@ void put_state(BinaryWriter& w, const ExperimentState& s) {
   }
 }
 
-void get_state(BinaryReader& r, ExperimentState& s) {
+void get_state(BinaryReader& r, ExperimentState& s, std::uint32_t version) {
   s.stage = r.get<std::int32_t>();
   s.begun = r.get<bool>();
   s.stage_step = r.get<std::int64_t>();
@@ -96,6 +98,10 @@ void get_state(BinaryReader& r, ExperimentState& s) {
   s.coordination = r.get<double>();
   s.six_fraction = r.get<double>();
   s.wall_before = r.get<double>();
+  if (version >= 3) {
+    s.peak_strain = r.get<double>();
+    s.fractured_strain = r.get<double>();
+  }
   const auto n = r.get<std::uint64_t>();
   if (n > 1024) throw std::runtime_error(fmt::format("inconsistent content: {} stage records", n));
   s.done.resize(n);
@@ -134,6 +140,7 @@ Experiment Experiment::resume(const ParamSet& ps, std::string out_dir, Log& log,
   Experiment x = load(ps, out_dir, name, log);
   truncate_rows_to((fs::path(out_dir) / "timeseries.csv").string(), x.ts_rows_);
   truncate_rows_after((fs::path(out_dir) / "trajectory.csv").string(), x.e_.step_count);
+  truncate_rows_to((fs::path(out_dir) / "fracture_progress.csv").string(), x.progress_rows_);
   log.info("resumed at step {} from {} (stage {} of {}, {} steps into it)", x.e_.step_count, name, x.st_.stage + 1,
            ps.stages.size(), x.st_.stage_step);
   return x;
@@ -146,12 +153,13 @@ Experiment Experiment::load(const ParamSet& ps, std::string out_dir, const std::
 
 Experiment Experiment::decode(const ParamSet& ps, std::string out_dir, const std::vector<char>& file,
                               const std::string& name, Log& log) {
-  const auto data = open_checkpoint(file, name);
+  std::uint32_t version = 0;
+  const auto data = open_checkpoint(file, name, &version);
   Experiment x(ps, std::move(out_dir), log, true);
   try {
     BinaryReader r(data);
     x.e_.load(r);
-    get_state(r, x.st_);
+    get_state(r, x.st_, version);
     // The stages it has done and the one it is in must be those of the config.
     const auto nst = static_cast<std::int32_t>(ps.stages.size());
     if (x.st_.stage < 0 || x.st_.stage > nst || (x.st_.stage == nst && x.st_.begun))
@@ -175,6 +183,7 @@ Experiment Experiment::decode(const ParamSet& ps, std::string out_dir, const std
       x.pvd_.emplace_back(t, r.get_str());
     }
     x.ts_rows_ = r.get<std::uint64_t>();
+    if (version >= 3) x.progress_rows_ = r.get<std::uint64_t>();
     if (!r.at_end()) throw std::runtime_error("trailing data after the state");
   } catch (const CheckpointError&) {
     throw;
@@ -198,6 +207,7 @@ void Experiment::write_checkpoint(const std::string& name) {
     w.put_str(f);
   }
   w.put(ts_rows_);
+  w.put(progress_rows_);
   // The newest periodic checkpoint keeps the one before it as checkpoint.prev.bin.
   write_file_atomic((fs::path(out_) / name).string(), seal_checkpoint(w.buf),
                     name == "checkpoint.bin" ? (fs::path(out_) / "checkpoint.prev.bin").string() : "");
@@ -284,24 +294,57 @@ void Experiment::end_stage(const StageConfig& sc, const std::string& reason) {
   st_.done.push_back(r);
   auto x = context();
   stage_->end(x, sc);
+  // The last progress row at the stage's end, unless one was just written.
+  const std::int64_t every = stage_->analyze_every(x, sc);
+  if (every > 0 && st_.stage_step % every != 0) progress_row();
   if (stage_->analyze_at_end()) analyze_and_record();
   write_snapshot("end_" + sc.type);
 }
 
-void Experiment::analyze_and_record() {
+RunAnalysis Experiment::analyze_now(const std::string& map_path) const {
   RunAnalysisOptions o;
   o.lost_contacts = static_cast<int>(ps_.integer("analysis.lost_contacts"));
   o.min_cluster = static_cast<int>(ps_.integer("analysis.min_cluster"));
   o.map_width = static_cast<int>(ps_.integer("analysis.map_width"));
-  o.map_path = (fs::path(out_) / "crack_map.png").string();
+  o.map_path = map_path;
   o.title = fmt::format("chi = {:g}%, Delta = {:g}%, {} powders", ps_.real("contact.chi"), ps_.real("sample.delta"),
                         e_.p.size());
-  const RunAnalysis a = analyze_fracture(e_.p, e_.box, st_.initial, e_.touching_pairs(), o);
+  return analyze_fracture(e_.p, e_.box, st_.initial, e_.touching_pairs(), o);
+}
+
+void Experiment::analyze_and_record() {
+  const RunAnalysis a = analyze_now((fs::path(out_) / "crack_map.png").string());
   analysis_items_ = a.json_items();
   log_.info("cracks: {} of {} initial contacts broken; {} crack powders in {} clusters (>= {}), D_f = {}{}",
-            a.broken_contacts, a.initial_contacts, a.cracks.n_kept, a.cracks.cluster_sizes.size(), o.min_cluster,
+            a.broken_contacts, a.initial_contacts, a.cracks.n_kept, a.cracks.cluster_sizes.size(), a.min_cluster,
             a.has_fractal ? fmt::format("{:.3f}", a.boxes.fractal_dimension) : "n/a",
             a.has_fractal ? fmt::format(" (R^2 {:.4f})", a.boxes.r2) : "");
+}
+
+void Experiment::progress_row() {
+  const double strain = context().strain();
+  std::string map;
+  if (ps_.flag("analysis.progress_maps")) {
+    fs::create_directories(fs::path(out_) / "crack_maps");
+    map = (fs::path(out_) / "crack_maps" / fmt::format("strain_{:.4f}.png", strain)).string();
+  }
+  const RunAnalysis a = analyze_now(map);
+  const std::string path = (fs::path(out_) / "fracture_progress.csv").string();
+  const bool fresh = !fs::exists(path);
+  std::ofstream f(path, std::ios::app);
+  if (fresh)
+    f << "step,time,strain,shear_force,broken_contacts,crack_powders_before_cut,crack_powders,crack_clusters,"
+         "fractal_dimension,fractal_fit_r2,fragments_min_cluster,largest_fragment_fraction,fractured\n";
+  const auto& fs_ = a.fragments.sizes;
+  f << fmt::format("{},{:.10g},{:.8g},{:.8g},{},{},{},{},{},{},{},{:.6g},{}\n", e_.step_count, e_.time, strain,
+                   -e_.rigid.fx, a.broken_contacts, a.cracks.n_crack, a.cracks.n_kept, a.cracks.cluster_sizes.size(),
+                   a.has_fractal ? fmt::format("{:.6g}", a.boxes.fractal_dimension) : "",
+                   a.has_fractal ? fmt::format("{:.6g}", a.boxes.r2) : "", a.fragments.count(a.min_cluster),
+                   fs_.empty() ? 0.0 : static_cast<double>(fs_[0]) / static_cast<double>(e_.p.size()),
+                   st_.fractured_strain >= 0 ? 1 : 0);
+  f.flush();
+  if (!f) throw std::runtime_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
+  ++progress_rows_;
 }
 
 void Experiment::reanalyze() {
@@ -342,6 +385,8 @@ void Experiment::write_summary(double wall_total) {
       .num("free_area_fraction", st_.free_area >= 0 ? st_.free_area : NAN)
       .num("mean_coordination", st_.coordination >= 0 ? st_.coordination : NAN)
       .num("six_contact_fraction", st_.six_fraction >= 0 ? st_.six_fraction : NAN)
+      .num("peak_shear_strain", st_.peak_strain >= 0 ? st_.peak_strain : NAN)
+      .num("fractured_at_strain", st_.fractured_strain >= 0 ? st_.fractured_strain : NAN)
       .raw("parameters", params.text());
   for (const auto& [k, v] : analysis_items_) j.raw(k, v);
   const std::string text = j.text(2) + "\n";
@@ -380,8 +425,10 @@ int Experiment::run(std::int64_t max_steps, bool one_stage) {
       begin_stage(sc);
       st_.begun = true;
       if (stage_->writes_timeseries()) timeseries_row(sc);
+      if (stage_->analyze_every(context(), sc) > 0) progress_row();
     }
     auto x = context();
+    const std::int64_t analyze_every = stage_->analyze_every(x, sc);
     Progress prog(fmt::format("{}/{} {}", st_.stage + 1, ps_.stages.size(), sc.type), st_.stage_total,
                   ps_.integer("output.progress_every"));
     auto t_stage = std::chrono::steady_clock::now();
@@ -421,6 +468,7 @@ int Experiment::run(std::int64_t max_steps, bool one_stage) {
         }
       }
       if (n % ts_every == 0) timeseries_row(sc);
+      if (analyze_every > 0 && st_.stage_step % analyze_every == 0) progress_row();
       if (traj && n % traj_every == 0) traj->write(n, e_.time, e_.p);
       if ((snap_every > 0 && n % snap_every == 0) || (snap_steps > 0 && n % snap_steps == 0)) write_snapshot(sc.type);
       if (ck_every > 0 && n % ck_every == 0) {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/parameters.hpp"
+#include "analysis/run_analysis.hpp"
 #include "integrate/engine.hpp"
 #include "io/log.hpp"
 #include "protocol/stage.hpp"
@@ -56,6 +57,9 @@ class Experiment {
   void timeseries_row(const StageConfig& sc);
   void write_summary(double wall_total);
   void analyze_and_record();
+  // Crack analysis of the current state (map PNG written unless map_path is empty).
+  RunAnalysis analyze_now(const std::string& map_path) const;
+  void progress_row();  // a row of fracture_progress.csv (and a crack map if asked)
 
   const ParamSet& ps_;
   std::string out_;
@@ -67,6 +71,7 @@ class Experiment {
   std::vector<std::pair<std::string, std::string>> analysis_items_;
   bool announced_ = false;  // time step and size logged by this session's first run()
   std::uint64_t ts_rows_ = 0;  // rows written to timeseries.csv (kept in checkpoints)
+  std::uint64_t progress_rows_ = 0;  // ... and to fracture_progress.csv
 };
 
 }  // namespace crumble

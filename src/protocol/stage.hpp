@@ -42,6 +42,8 @@ struct ExperimentState {
   double coordination = -1.0;      // mean coordination after relaxation
   double six_fraction = -1.0;      // free powders with >= 6 contacts after relaxation (hexagonal order)
   double wall_before = 0.0;        // wall seconds of earlier sessions of this run
+  double peak_strain = -1.0;       // fracture: strain at the windowed shear force's peak, -1 until known
+  double fractured_strain = -1.0;  // fracture: strain at which the drop criterion first held, -1 if never
   std::vector<StageRecord> done;
 };
 
@@ -75,6 +77,8 @@ class Stage {
   virtual bool writes_timeseries() const { return true; }
   // The crack analysis runs when this stage ends (fracture).
   virtual bool analyze_at_end() const { return false; }
+  // ... and every this many steps of the stage (0: never), rows of fracture_progress.csv.
+  virtual std::int64_t analyze_every(const StageContext&, const StageConfig&) const { return 0; }
   virtual void save(BinaryWriter&) const {}
   virtual void load(BinaryReader&) {}
 };

@@ -188,7 +188,8 @@ void write_sweep_tables(const SweepPlan& plan) {
                                          "free_area_fraction", "mean_coordination",     "six_contact_fraction",
                                          "crack_powders",      "crack_clusters",        "broken_contacts",
                                          "fragments",          "fragments_min_cluster", "largest_fragment_fraction",
-                                         "second_fragment_fraction", "wall_seconds"};
+                                         "second_fragment_fraction", "peak_shear_strain", "fractured_at_strain",
+                                         "wall_seconds"};
   std::ofstream csv(fs::path(plan.out) / "sweep.csv");
   csv << "chi,delta,seed,run_dir,status";
   for (const auto& k : keys) csv << "," << k;

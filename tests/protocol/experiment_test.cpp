@@ -159,6 +159,62 @@ TEST(Experiment, FractureEndsByTheShearDropCriterion) {
   EXPECT_NE(log.find("stage fracture ended: fractured"), std::string::npos) << log;
 }
 
+// Reading 6 (docs/fidelity.md): the crack analysis every progress_strain of the fracture
+// into fracture_progress.csv, and its last row, at the stage's end, equals summary.json.
+TEST(Experiment, FractureProgressRowsEveryStrainStepLastOneIsTheSummary) {
+  const auto r = run_in_process("progress", small_case, {"analysis.progress_strain=0.01", "stage.fracture.end=\"strain\""});
+  const auto t = read_csv(r.dir / "fracture_progress.csv");
+  ASSERT_GE(t.rows.size(), 6u);
+  ASSERT_LE(t.rows.size(), 7u);  // strain 0, 0.01, ..., 0.05, and the end unless it fell on a row
+  const auto cs = t.col("strain"), cstep = t.col("step"), cb = t.col("broken_contacts"), ck = t.col("crack_powders"),
+             cd = t.col("fractal_dimension"), cf = t.col("fractured");
+  EXPECT_EQ(std::stod(t.rows[0][cs]), 0.0);
+  EXPECT_EQ(t.rows[0][cb], "0");
+  for (std::size_t k = 1; k < t.rows.size(); ++k) {
+    EXPECT_GT(std::stoll(t.rows[k][cstep]), std::stoll(t.rows[k - 1][cstep]));
+    if (k <= 5) EXPECT_NEAR(std::stod(t.rows[k][cs]), 0.01 * static_cast<double>(k), 1e-4) << k;
+    EXPECT_EQ(t.rows[k][cf], "0");  // the default drop criterion never held here (summary: null)
+  }
+  EXPECT_NEAR(std::stod(t.rows.back()[cs]), 0.05, 1e-4);
+  const auto summary = slurp(r.dir / "summary.json");
+  EXPECT_NE(summary.find("\"crack_powders\": " + t.rows.back()[ck] + ","), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"fractured_at_strain\": null"), std::string::npos);
+  if (!t.rows.back()[cd].empty()) {
+    const auto at = summary.find("\"fractal_dimension\": ");
+    ASSERT_NE(at, std::string::npos);
+    EXPECT_NEAR(std::stod(summary.substr(at + 21)), std::stod(t.rows.back()[cd]), 1e-5);
+  }
+}
+
+// stage.fracture.end: "drop" stops when the drop criterion holds; "strain" runs on to
+// max_strain with the same history up to there and records the strain it held at.
+TEST(Experiment, FractureEndStrainRunsOnAndRecordsTheDrop) {
+  const std::vector<std::string> drop = {"stage.fracture.drop_fraction=0.99", "stage.fracture.hold_strain=0.001",
+                                         "stage.fracture.window=200", "stage.fracture.max_strain=0.05"};
+  auto strain_sets = drop;
+  strain_sets.push_back("stage.fracture.end=\"strain\"");
+  const auto a = run_in_process("end_drop", small_case, drop);
+  const auto b = run_in_process("end_strain", small_case, strain_sets);
+  auto number = [](const std::string& json, const std::string& key) {
+    const auto at = json.find("\"" + key + "\": ");
+    if (at == std::string::npos) throw std::runtime_error("no " + key);
+    return std::stod(json.substr(at + key.size() + 4));
+  };
+  const auto sa = slurp(a.dir / "summary.json"), sb = slurp(b.dir / "summary.json");
+  const double fa = number(sa, "fractured_at_strain"), fb = number(sb, "fractured_at_strain");
+  EXPECT_GT(fa, 0.0);
+  EXPECT_LT(fa, 0.05);
+  EXPECT_EQ(fa, fb);  // the same steps up to the drop
+  // The peak up to the drop is the same; running on can only find a later, higher one.
+  EXPECT_GE(number(sb, "peak_shear_strain"), number(sa, "peak_shear_strain"));
+  EXPECT_NE(slurp(a.dir / "log.txt").find("stage fracture ended: fractured"), std::string::npos);
+  EXPECT_NE(slurp(b.dir / "log.txt").find("stage fracture ended: strain limit 0.05 reached"), std::string::npos);
+  // The progress rows flag the drop from its strain on.
+  const auto t = read_csv(b.dir / "fracture_progress.csv");
+  for (const auto& row : t.rows)
+    EXPECT_EQ(row[t.col("fractured")], std::stod(row[t.col("strain")]) >= fa ? "1" : "0") << row[t.col("strain")];
+}
+
 TEST(Experiment, KilledAndResumedEqualsUninterrupted) {
   const auto base = scratch("restart");
   std::ofstream(base / "case.toml") << small_case;

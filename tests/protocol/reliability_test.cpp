@@ -19,6 +19,7 @@
 #include <fstream>
 #include <map>
 #include <regex>
+#include <sstream>
 #include <thread>
 
 #include <xxhash.h>
@@ -275,7 +276,7 @@ TEST(Reliability, DamagedCheckpointIsRefusedAndThePreviousOneOffered) {
   refused(good.substr(0, good.size() - 100), "truncated");
   refused(slurp(ref.dir / "crack_map.png"), "not a crumble checkpoint");
   std::string newer = good;
-  newer[8] = 3;  // format version 3 with a matching checksum: a newer crumble's file
+  newer[8] = static_cast<char>(checkpoint_format_version + 1);  // with a matching checksum: a newer crumble's file
   const std::uint64_t sum = XXH3_64bits(newer.data(), newer.size() - 8);
   std::memcpy(newer.data() + newer.size() - 8, &sum, 8);
   refused(newer, "written by a newer crumble");
@@ -296,4 +297,50 @@ TEST(Reliability, DamagedCheckpointIsRefusedAndThePreviousOneOffered) {
   EXPECT_EQ(a.code, 2) << a.out;
   EXPECT_NE(a.out.find("checkpoint_end_fracture.bin: damaged: checksum mismatch"), std::string::npos) << a.out;
   EXPECT_TRUE(everything(run) == before);
+}
+
+// Checkpoint format 2 (crumble of commit d08f269) is still read: its end-of-fracture
+// checkpoint loads, and its mid-fracture checkpoint resumes to the very state the old
+// build reached (same engine), with the summary's step count and crack powders.
+TEST(Reliability, FormatTwoCheckpointsStillLoadAndResumeToTheOldResult) {
+  const fs::path src = fs::path(CRUMBLE_TEST_DATA) / "checkpoint_v2";
+  const auto dir = scratch("v2");
+  for (const char* f : {"config.toml", "checkpoint.bin", "checkpoint_end_fracture.bin", "timeseries.csv"})
+    fs::copy_file(src / f, dir / f);
+  const auto old = slurp(src / "summary.json");
+  auto number = [](const std::string& json, const std::string& key) {
+    const auto at = json.find("\"" + key + "\": ");
+    if (at == std::string::npos) throw std::runtime_error("no " + key);
+    return std::stoll(json.substr(at + key.size() + 4));
+  };
+  {
+    const ParamSet ps = load_config((dir / "config.toml").string());
+    Log quiet;
+    quiet.quiet = true;
+    auto end = Experiment::load(ps, dir.string(), "checkpoint_end_fracture.bin", quiet);
+    EXPECT_EQ(end.engine().step_count, number(old, "steps"));
+    EXPECT_TRUE(end.finished());
+    auto mid = Experiment::load(ps, dir.string(), "checkpoint.bin", quiet);
+    EXPECT_EQ(mid.state().stage, 2);
+    EXPECT_TRUE(mid.state().begun);
+  }
+  const auto r = crumble::test::crumble_cli("run --resume " + dir.string() + " --threads 1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto now = slurp(dir / "summary.json");
+  EXPECT_EQ(number(now, "steps"), number(old, "steps"));
+  EXPECT_EQ(number(now, "crack_powders"), number(old, "crack_powders"));
+  std::string dump;
+  for (const auto& e : fs::directory_iterator(dir / "snapshots"))
+    if (e.path().filename().string().rfind("end_fracture", 0) == 0 && e.path().extension() == ".dump")
+      dump = slurp(e.path());
+  // The atoms' columns after the id (the old build numbered ids from 0, this one from 1).
+  auto atoms = [](const std::string& text) {
+    std::istringstream in(text.substr(text.find("ITEM: ATOMS")));
+    std::string line, out;
+    std::getline(in, line);
+    while (std::getline(in, line)) out += line.substr(line.find(' ')) + "\n";
+    return out;
+  };
+  ASSERT_FALSE(dump.empty());
+  EXPECT_TRUE(atoms(dump) == atoms(slurp(src / "end_fracture.dump"))) << "resumed state differs from the old build's";
 }

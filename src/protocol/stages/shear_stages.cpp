@@ -69,11 +69,13 @@ void FractureStage::begin(StageContext& x, const StageConfig& sc) {
   peak_ = win_sum_ = 0.0;
   win_n_ = 0;
   below_since_ = -1.0;
+  x.st.peak_strain = x.st.fractured_strain = -1.0;
   x.st.stage_total = static_cast<std::int64_t>(std::llround(sc.real("max_strain") * x.st.height / (V * x.e.set.dt)));
   x.log.info("stage fracture: V_e = {:g} m/s, P_1 = {:g} N/m, H = {:.4g} m, {} initial contacts; fractured when the "
-             "shear force stays below {:g} of its peak over strain {:g}, or at strain {:g}",
+             "shear force stays below {:g} of its peak over strain {:g}; {} at strain {:g}",
              V, sc.real("pressure"), x.st.height, x.st.initial.size(), sc.real("drop_fraction"),
-             sc.real("hold_strain"), sc.real("max_strain"));
+             sc.real("hold_strain"), sc.text("end") == "drop" ? "stops then, or" : "runs on to the end",
+             sc.real("max_strain"));
 }
 
 void FractureStage::before_step(StageContext& x, const StageConfig& sc) { x.e.rigid.vx = sc.real("velocity"); }
@@ -85,7 +87,10 @@ void FractureStage::after_step(StageContext& x, const StageConfig& sc) {
   const double mean = win_sum_ / static_cast<double>(win_n_);
   win_sum_ = 0.0;
   win_n_ = 0;
-  peak_ = std::max(peak_, mean);
+  if (mean > peak_) {
+    peak_ = mean;
+    x.st.peak_strain = x.strain();
+  }
   if (peak_ > 0 && mean < sc.real("drop_fraction") * peak_) {
     if (below_since_ < 0) below_since_ = x.strain();
   } else {
@@ -95,9 +100,12 @@ void FractureStage::after_step(StageContext& x, const StageConfig& sc) {
 
 bool FractureStage::done(StageContext& x, const StageConfig& sc, std::string& reason) {
   if (below_since_ >= 0 && x.strain() - below_since_ >= sc.real("hold_strain")) {
-    reason = fmt::format("fractured: shear force below {:g} of its peak {:.4g} N since strain {:.4g}",
-                         sc.real("drop_fraction"), peak_, below_since_);
-    return true;
+    if (x.st.fractured_strain < 0) x.st.fractured_strain = x.strain();
+    if (sc.text("end") == "drop") {
+      reason = fmt::format("fractured: shear force below {:g} of its peak {:.4g} N since strain {:.4g}",
+                           sc.real("drop_fraction"), peak_, below_since_);
+      return true;
+    }
   }
   if (x.st.stage_step >= x.st.stage_total) {
     reason = fmt::format("strain limit {:g} reached (peak shear force {:.4g} N)", sc.real("max_strain"), peak_);
@@ -107,6 +115,12 @@ bool FractureStage::done(StageContext& x, const StageConfig& sc, std::string& re
 }
 
 std::string FractureStage::progress(const StageContext& x) const { return fmt::format("strain {:.4f}", x.strain()); }
+
+std::int64_t FractureStage::analyze_every(const StageContext& x, const StageConfig& sc) const {
+  const double every = x.ps.real("analysis.progress_strain");
+  if (every <= 0) return 0;
+  return std::max<std::int64_t>(1, std::llround(every * x.st.height / (sc.real("velocity") * x.e.set.dt)));
+}
 
 void FractureStage::save(BinaryWriter& w) const {
   w.put(peak_);

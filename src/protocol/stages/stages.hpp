@@ -64,6 +64,7 @@ class FractureStage : public Stage {
   bool done(StageContext& x, const StageConfig& sc, std::string& reason) override;
   std::string progress(const StageContext& x) const override;
   bool analyze_at_end() const override { return true; }
+  std::int64_t analyze_every(const StageContext& x, const StageConfig& sc) const override;
   void save(BinaryWriter& w) const override;
   void load(BinaryReader& r) override;
 
