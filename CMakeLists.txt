@@ -34,6 +34,14 @@ if(CRUMBLE_NATIVE)
   list(APPEND CRUMBLE_FAST_FLAGS -march=native)
 endif()
 
+# Without CRUMBLE_NATIVE the build runs on any x86-64 CPU: the pair loop is compiled
+# for AVX2 + FMA and for AVX-512 as well, and the widest the CPU has is picked at run
+# time (contact/pair_block.hpp).
+if(NOT CRUMBLE_NATIVE)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/contact/pair_block_avx2.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v3")
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/contact/pair_block_avx512.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64-v4")
+endif()
+
 file(GLOB_RECURSE CRUMBLE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 list(FILTER CRUMBLE_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
 add_library(crumble_lib STATIC ${CRUMBLE_SOURCES})

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "contact/pair_block.hpp"
+
 #include "app/commands.hpp"
 #include "protocol/bench_system.hpp"
 
@@ -34,11 +36,12 @@ int bench_command(const BenchOptions& o) {
     fmt::print(
         "{{\"particles\": {}, \"steps\": {}, \"threads\": {}, \"chi\": {}, \"seconds\": {:.6g}, "
         "\"ms_per_step\": {:.6g}, \"particle_steps_per_second\": {:.6g}, \"contacts\": {}, \"pairs_listed\": {}, "
-        "\"rebuilds\": {}}}\n",
+        "\"rebuilds\": {}, \"lanes\": \"{}\"}}\n",
         e.p.size(), o.steps, threads, o.chi, sec, 1e3 * sec / o.steps, pss, e.touching, e.contacts().size(),
-        e.rebuilds - r0);
+        e.rebuilds - r0, lane_set_name(lane_set()));
   } else {
-    fmt::print("crumble bench: {} powders, {} steps, chi = {}%, {} thread(s)\n", e.p.size(), o.steps, o.chi, threads);
+    fmt::print("crumble bench: {} powders, {} steps, chi = {}%, {} thread(s), pair loop with {} lanes\n", e.p.size(),
+               o.steps, o.chi, threads, lane_set_name(lane_set()));
     fmt::print("  {:.4g} s, {:.4g} ms/step, {:.4g} M particle-steps/s\n", sec, 1e3 * sec / o.steps, pss / 1e6);
     fmt::print("  contacts {} (listed pairs {}), list rebuilds {}\n", e.touching, e.contacts().size(), e.rebuilds - r0);
   }

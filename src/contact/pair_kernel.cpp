@@ -1,5 +1,7 @@
 #include "contact/pair_kernel.hpp"
 
+#include "contact/pair_block.hpp"
+
 #include "core/reduce.hpp"
 #include "integrate/kick.hpp"
 
@@ -8,12 +10,6 @@
 #include <algorithm>
 #include <cmath>
 
-// GCC 12 warns that the undefined pass-through operand of the AVX-512 shuffle intrinsics
-// "may be used uninitialized" (it is not used: no mask).
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-
 namespace crumble {
 
 namespace {
@@ -21,29 +17,6 @@ namespace {
 // Pairs per block of the fused pass: 512 pairs of per-pair data (about 40 KB read and
 // written) stay in L1/L2 until the powders that end in the block are summed.
 constexpr std::size_t pair_block_size = 512;
-
-struct PairData {
-  const PackedParticle* P;
-  const double* X;
-  const double* Y;
-  const double* VX;
-  const double* VY;
-  const double* W;
-  const double* R;
-  const std::uint32_t* I;
-  const std::uint32_t* J;
-  const std::int8_t* IMX;
-  const std::int8_t* IMY;
-  const double* KH;
-  const double* PULL;
-  double* DS;
-  double* DMAX;
-  double* FX;
-  double* FY;
-  double* FS;
-  std::uint8_t* TOUCH;
-  double lx, ly, dt;
-};
 
 PairData pair_data(const Particles& p, const Box& box, ContactList& cl, double dt) {
   PairData q;
@@ -72,255 +45,12 @@ PairData pair_data(const Particles& p, const Box& box, ContactList& cl, double d
   return q;
 }
 
-#ifdef CRUMBLE_AVX512
-
-// Loads the packed lines of powders idx[0..8) and transposes them into one vector per
-// field: 8 loads and 22 shuffles instead of 6 gathers of 8 doubles, which cost about
-// four times as much here.
-[[gnu::always_inline]] inline void load_packed(const PackedParticle* __restrict P, const std::uint32_t* idx,
-                                               V8d& x, V8d& y, V8d& vx, V8d& vy, V8d& wr, V8d& r) {
-  const __m512d r0 = _mm512_load_pd(&P[idx[0]].x), r1 = _mm512_load_pd(&P[idx[1]].x);
-  const __m512d r2 = _mm512_load_pd(&P[idx[2]].x), r3 = _mm512_load_pd(&P[idx[3]].x);
-  const __m512d r4 = _mm512_load_pd(&P[idx[4]].x), r5 = _mm512_load_pd(&P[idx[5]].x);
-  const __m512d r6 = _mm512_load_pd(&P[idx[6]].x), r7 = _mm512_load_pd(&P[idx[7]].x);
-  // t: 128-bit chunks (row 2m, row 2m+1) of fields (0,2,4,6) [lo] or (1,3,5,7) [hi].
-  const __m512d t0 = _mm512_unpacklo_pd(r0, r1), t1 = _mm512_unpackhi_pd(r0, r1);
-  const __m512d t2 = _mm512_unpacklo_pd(r2, r3), t3 = _mm512_unpackhi_pd(r2, r3);
-  const __m512d t4 = _mm512_unpacklo_pd(r4, r5), t5 = _mm512_unpackhi_pd(r4, r5);
-  const __m512d t6 = _mm512_unpacklo_pd(r6, r7), t7 = _mm512_unpackhi_pd(r6, r7);
-  // u: rows 0-3 or 4-7 of fields (0,4), (2,6), (1,5), (3,7).
-  const __m512d u0 = _mm512_shuffle_f64x2(t0, t2, 0x88), u1 = _mm512_shuffle_f64x2(t0, t2, 0xdd);
-  const __m512d u2 = _mm512_shuffle_f64x2(t1, t3, 0x88), u3 = _mm512_shuffle_f64x2(t1, t3, 0xdd);
-  const __m512d u4 = _mm512_shuffle_f64x2(t4, t6, 0x88), u5 = _mm512_shuffle_f64x2(t4, t6, 0xdd);
-  const __m512d u6 = _mm512_shuffle_f64x2(t5, t7, 0x88), u7 = _mm512_shuffle_f64x2(t5, t7, 0xdd);
-  x = _mm512_shuffle_f64x2(u0, u4, 0x88);
-  wr = _mm512_shuffle_f64x2(u0, u4, 0xdd);
-  vx = _mm512_shuffle_f64x2(u1, u5, 0x88);
-  y = _mm512_shuffle_f64x2(u2, u6, 0x88);
-  r = _mm512_shuffle_f64x2(u2, u6, 0xdd);
-  vy = _mm512_shuffle_f64x2(u3, u7, 0x88);
-}
-
-[[gnu::always_inline]] inline V8d load8(__mmask8 m, const double* p) { return _mm512_maskz_loadu_pd(m, p); }
-[[gnu::always_inline]] inline V8d load8_image(__mmask8 m, const std::int8_t* p) {
-  return _mm512_cvtepi32_pd(_mm256_cvtepi8_epi32(_mm_maskz_loadu_epi8(m, p)));
-}
-[[gnu::always_inline]] inline void store8(__mmask8 m, double* p, V8d v) { _mm512_mask_storeu_pd(p, m, v.v); }
-
-// Loads and stores of 8 pairs from k on: plain when Full, masked to the lanes in m
-// otherwise. Only the memory access differs, never the arithmetic.
-template <bool Full>
-struct Lanes8 {
-  std::size_t k;
-  __mmask8 m;
-  V8d load(const double* p) const {
-    if constexpr (Full) return _mm512_loadu_pd(p + k);
-    return _mm512_maskz_loadu_pd(m, p + k);
-  }
-  V8d load_image(const std::int8_t* p) const {
-    __m128i b;
-    if constexpr (Full) {
-      b = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p + k));
-    } else {
-      b = _mm_maskz_loadu_epi8(m, p + k);
-    }
-    return _mm512_cvtepi32_pd(_mm256_cvtepi8_epi32(b));
-  }
-  void store(double* p, V8d v) const {
-    if constexpr (Full) {
-      _mm512_storeu_pd(p + k, v.v);
-    } else {
-      _mm512_mask_storeu_pd(p + k, m, v.v);
-    }
-  }
-  void store_mask(std::uint8_t* p, M8 t) const {
-    const __m128i t8 = _mm_maskz_mov_epi8(t.m, _mm_set1_epi8(1));
-    if constexpr (Full) {
-      _mm_storel_epi64(reinterpret_cast<__m128i*>(p + k), t8);
-    } else {
-      _mm_mask_storeu_epi8(p + k, m, t8);
-    }
-  }
-};
-
-// The first two stages of 8 pairs: positions to distance (one square root), then
-// distance to normal, overlap and relative velocities (a division, a square root).
-struct Distance8 {
-  M8 touch;
-  V8d dx, dy, r, sa, dvx, dvy, wr;
-};
-
-struct Geometry8 {
-  M8 touch;
-  V8d nx, ny, d, sd, ddot, vt;
-};
-
-template <bool Full>
-[[gnu::always_inline]] inline Distance8 distance8(const PairData& q, const Lanes8<Full>& l, const std::uint32_t* ip,
-                                                  const std::uint32_t* jp) {
-  V8d xa, ya, vxa, vya, wra, ra, xb, yb, vxb, vyb, wrb, rb;
-  load_packed(q.P, ip, xa, ya, vxa, vya, wra, ra);
-  load_packed(q.P, jp, xb, yb, vxb, vyb, wrb, rb);
-  Distance8 s;
-  s.dx = xb + l.load_image(q.IMX) * q.lx - xa;
-  s.dy = yb + l.load_image(q.IMY) * q.ly - ya;
-  const V8d r2 = s.dx * s.dx + s.dy * s.dy;
-  s.sa = ra + rb;
-  s.touch = Full ? (r2 < s.sa * s.sa) : (r2 < s.sa * s.sa) & M8{l.m};
-  s.r = lane_sqrt(r2);
-  s.dvx = vxb - vxa;
-  s.dvy = vyb - vya;
-  s.wr = wra + wrb;
-  return s;
-}
-
-[[gnu::always_inline]] inline Geometry8 geometry8(const Distance8& s) {
-  const V8d inv_r = V8d(1.0) / s.r;
-  Geometry8 g;
-  g.touch = s.touch;
-  g.nx = s.dx * inv_r;
-  g.ny = s.dy * inv_r;
-  g.d = select(s.touch, s.sa - s.r, V8d(0.0));
-  g.sd = lane_sqrt(g.d);
-  g.ddot = -(s.dvx * g.nx + s.dvy * g.ny);
-  g.vt = (s.dvy * g.nx - s.dvx * g.ny) - s.wr;
-  return g;
-}
-
-// Second stage: the law, history and outputs. Returns the touching lanes.
-template <class Adh, BranchRule B, FrictionCap C, bool Full>
-[[gnu::always_inline]] inline unsigned law8(const PairData& q, const LawConstants& c, const Lanes8<Full>& l,
-                                            const Geometry8& g) {
-  constexpr bool uses_pull = Adh::enabled || C == FrictionCap::Shifted;
-  const V8d zero(0.0);
-  V8d ds = l.load(q.DS);
-  V8d dmax = zero;
-  if constexpr (B == BranchRule::Unloading) dmax = l.load(q.DMAX);
-  const V8d pull = uses_pull ? l.load(q.PULL) : zero;
-  V8d fn, fs;
-  ContactLaw<Adh>::template eval_v<B, C>(c, l.load(q.KH), pull, g.d, g.sd, g.ddot, g.vt, q.dt, ds, dmax, fn, fs);
-  fn = select(g.touch, fn, zero);
-  fs = select(g.touch, fs, zero);
-  l.store(q.DS, select(g.touch, ds, zero));
-  if constexpr (B == BranchRule::Unloading) l.store(q.DMAX, select(g.touch, dmax, zero));
-  l.store(q.FX, -fn * g.nx - fs * g.ny);
-  l.store(q.FY, -fn * g.ny + fs * g.nx);
-  l.store(q.FS, fs);
-  l.store_mask(q.TOUCH, g.touch);
-  return g.touch.m;
-}
-
-// The pair loop over [k0, k1), 8 pairs per step, software-pipelined in three stages:
-// each step issues the distances of pairs k+16.., the geometry of k+8.. and the law of
-// k.., so that their long sqrt/div chains overlap. The last, partial group runs the same
-// arithmetic with masked loads and stores, so every pair gets the same result wherever
-// the block boundaries fall.
-template <class Adh, BranchRule B, FrictionCap C>
-std::size_t pair_block(const PairData& qref, const LawConstants c, std::size_t k0, std::size_t k1) {
-  const PairData q = qref;  // a local copy: the stores below cannot alias it
-  std::size_t count = 0;
-  std::size_t k = k0;
-  auto law = [&](const Lanes8<true>& l, const Geometry8& g) {
-    count += static_cast<std::size_t>(__builtin_popcount(law8<Adh, B, C>(q, c, l, g)));
-  };
-  if (k + 16 <= k1) {
-    Geometry8 g = geometry8(distance8(q, Lanes8<true>{k, 0xff}, q.I + k, q.J + k));
-    Distance8 s = distance8(q, Lanes8<true>{k + 8, 0xff}, q.I + k + 8, q.J + k + 8);
-    for (; k + 24 <= k1; k += 8) {
-      const Distance8 sn = distance8(q, Lanes8<true>{k + 16, 0xff}, q.I + k + 16, q.J + k + 16);
-      const Geometry8 gn = geometry8(s);
-      law(Lanes8<true>{k, 0xff}, g);
-      g = gn;
-      s = sn;
-    }
-    law(Lanes8<true>{k, 0xff}, g);
-    law(Lanes8<true>{k + 8, 0xff}, geometry8(s));
-    k += 16;
-  }
-  for (; k + 8 <= k1; k += 8) law(Lanes8<true>{k, 0xff}, geometry8(distance8(q, Lanes8<true>{k, 0xff}, q.I + k, q.J + k)));
-  if (k < k1) {
-    const std::size_t nv = k1 - k;
-    std::uint32_t ti[8], tj[8];
-    for (std::size_t i = 0; i < 8; ++i) {  // pad with the first pair: every line loaded is a real powder
-      ti[i] = q.I[k + (i < nv ? i : 0)];
-      tj[i] = q.J[k + (i < nv ? i : 0)];
-    }
-    const Lanes8<false> l{k, static_cast<__mmask8>((1u << nv) - 1u)};
-    count += static_cast<std::size_t>(__builtin_popcount(law8<Adh, B, C>(q, c, l, geometry8(distance8(q, l, ti, tj)))));
-  }
-  return count;
-}
-
-#else  // no AVX-512: the same law one pair at a time
-
-// Not auto-vectorized: a vector body with a scalar remainder could round a pair
-// differently depending on where the block (hence the thread) boundaries fall.
-template <class Adh, BranchRule B, FrictionCap C>
-[[gnu::optimize("no-tree-vectorize")]] std::size_t pair_block(const PairData& q, const LawConstants c,
-                                                              std::size_t k0, std::size_t k1) {
-  const double* __restrict X = q.X;
-  const double* __restrict Y = q.Y;
-  const double* __restrict VX = q.VX;
-  const double* __restrict VY = q.VY;
-  const double* __restrict W = q.W;
-  const double* __restrict R = q.R;
-  const std::uint32_t* __restrict I = q.I;
-  const std::uint32_t* __restrict J = q.J;
-  const std::int8_t* __restrict IMX = q.IMX;
-  const std::int8_t* __restrict IMY = q.IMY;
-  const double* __restrict KH = q.KH;
-  const double* __restrict PULL = q.PULL;
-  double* __restrict DS = q.DS;
-  double* __restrict DMAX = q.DMAX;
-  double* __restrict FX = q.FX;
-  double* __restrict FY = q.FY;
-  double* __restrict FS = q.FS;
-  std::uint8_t* __restrict TOUCH = q.TOUCH;
-  const double lx = q.lx, ly = q.ly, dt = q.dt;
-  std::size_t count = 0;
-  for (std::size_t k = k0; k < k1; ++k) {
-    const std::uint32_t a = I[k], b = J[k];
-    const double dx = X[b] + IMX[k] * lx - X[a];
-    const double dy = Y[b] + IMY[k] * ly - Y[a];
-    const double r2 = dx * dx + dy * dy;
-    const double sa = R[a] + R[b];
-    const bool touch = r2 < sa * sa;
-    const double r = std::sqrt(r2);
-    const double inv_r = 1.0 / r;
-    const double nx = dx * inv_r, ny = dy * inv_r;
-    const double dvx = VX[b] - VX[a], dvy = VY[b] - VY[a];
-    const double wra = W[a] * R[a], wrb = W[b] * R[b];
-    const double d = touch ? sa - r : 0.0;
-    const double ddot = -(dvx * nx + dvy * ny);
-    const double vt = (dvy * nx - dvx * ny) - (wra + wrb);
-    double ds = DS[k];
-    double dmax = B == BranchRule::Unloading ? DMAX[k] : 0.0;
-    double fn, fs;
-    ContactLaw<Adh>::template eval_v<B, C>(c, KH[k], PULL[k], d, std::sqrt(d), ddot, vt, dt, ds, dmax, fn, fs);
-    fn = touch ? fn : 0.0;
-    fs = touch ? fs : 0.0;
-    DS[k] = touch ? ds : 0.0;
-    if constexpr (B == BranchRule::Unloading) DMAX[k] = touch ? dmax : 0.0;
-    FX[k] = -fn * nx - fs * ny;
-    FY[k] = -fn * ny + fs * nx;
-    FS[k] = fs;
-    TOUCH[k] = touch;
-    count += touch ? 1 : 0;
-  }
-  return count;
-}
-
-#endif
-
-using BlockFn = std::size_t (*)(const PairData&, LawConstants, std::size_t, std::size_t);
-
-template <class Adh>
 BlockFn pick_block(const ContactParams& cp) {
-  return dispatch_law(cp, []<BranchRule B, FrictionCap C>() -> BlockFn { return &pair_block<Adh, B, C>; });
-}
-
-BlockFn pick_block(const ContactParams& cp) {
-  return cp.chi > 0.0 ? pick_block<PaperAdhesion>(cp) : pick_block<NoAdhesion>(cp);
+  switch (lane_set()) {
+    case LaneSet::AVX512: return pick_block_avx512(cp);
+    case LaneSet::AVX2: return pick_block_avx2(cp);
+    default: return pick_block_scalar(cp);
+  }
 }
 
 struct GatherData {

@@ -1,6 +1,6 @@
 #pragma once
 // Fast path: one branch-free SIMD loop over the flat pair list (8 pairs at a time with
-// AVX-512, reading each powder as one packed 64-byte line) computes each pair's force
+// AVX-512, 4 with AVX2 + FMA, reading each powder as one packed 64-byte line) computes each pair's force
 // into per-pair arrays; a gather then sums them per particle in a fixed order
 // (deterministic for any thread count, no atomics). docs/performance.md has the story.
 #include <cstddef>

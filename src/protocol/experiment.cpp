@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "analysis/run_analysis.hpp"
+#include "contact/pair_block.hpp"
 #include "io/binary_stream.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
@@ -414,7 +415,8 @@ int Experiment::run(std::int64_t max_steps, bool one_stage) {
   }
   if (!announced_) {
     log_.info("{}", dt_reason);
-    log_.info("{} powders, {} thread(s), skin {:.3g} m", e_.p.size(), omp_get_max_threads(), e_.set.skin);
+    log_.info("{} powders, {} thread(s), skin {:.3g} m, pair loop with {} lanes", e_.p.size(), omp_get_max_threads(),
+              e_.set.skin, lane_set_name(lane_set()));
     announced_ = true;
   }
   std::int64_t taken = 0;  // steps in this call

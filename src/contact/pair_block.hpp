@@ -1,0 +1,61 @@
+#pragma once
+// The pair loop of the fast path (pair_kernel.cpp) for one block of pairs, built for
+// several instruction sets: pair_block.inc is compiled once per lane width
+// (pair_block_scalar.cpp, _avx2.cpp, _avx512.cpp, each in its own namespace so no
+// inline function is shared between them), and the widest one the CPU runs is picked
+// at run time (CRUMBLE_LANES=scalar|avx2|avx512 narrows the choice).
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "contact/contact_law.hpp"
+#include "neighbor/contact_list.hpp"
+
+namespace crumble {
+
+// What the pair loop reads and writes: raw pointers into the particles and the pair list.
+struct PairData {
+  const PackedParticle* P;
+  const double* X;
+  const double* Y;
+  const double* VX;
+  const double* VY;
+  const double* W;
+  const double* R;
+  const std::uint32_t* I;
+  const std::uint32_t* J;
+  const std::int8_t* IMX;
+  const std::int8_t* IMY;
+  const double* KH;
+  const double* PULL;
+  double* DS;
+  double* DMAX;
+  double* FX;
+  double* FY;
+  double* FS;
+  std::uint8_t* TOUCH;
+  double lx, ly, dt;
+};
+
+using BlockFn = std::size_t (*)(const PairData&, LawConstants, std::size_t, std::size_t);
+
+enum class LaneSet : std::uint8_t { Scalar, AVX2, AVX512 };
+
+// The block function of each lane set for the law of cp, or nullptr when this build
+// has not compiled that set (pair_block_*.cpp).
+BlockFn pick_block_scalar(const ContactParams& cp);
+BlockFn pick_block_avx2(const ContactParams& cp);
+BlockFn pick_block_avx512(const ContactParams& cp);
+
+// The lane sets this build and this CPU can both run, narrowest first.
+std::vector<LaneSet> available_lane_sets();
+// The set the pair loop uses: the widest available, or CRUMBLE_LANES's choice if it is
+// available (otherwise the widest, with a warning on stderr). set_lane_set changes it
+// (tests, benchmarks); it must be available.
+LaneSet lane_set();
+void set_lane_set(LaneSet s);
+std::string lane_set_name(LaneSet s);  // "scalar", "avx2", "avx512"
+int lane_width(LaneSet s);             // pairs per vector: 1, 4, 8
+
+}  // namespace crumble

@@ -1,0 +1,5 @@
+// The pair loop with AVX-512 lanes (8 pairs) (contact/pair_block.hpp).
+#define CRUMBLE_KERNEL_ISA 2
+#define CRUMBLE_ISA_NS isa_avx512
+#define CRUMBLE_PICK_NAME pick_block_avx512
+#include "contact/pair_block.inc"
