@@ -16,6 +16,8 @@
 #                  (other processes below 20% of a core; default 0: only warn)
 #   --json         also print one JSON line with every number
 #   --keep DIR     keep the LAMMPS logs and crumble JSON in DIR (default: temp dir, removed)
+#   --exe PATH     the crumble binary to measure (default build/release/crumble); the
+#                  environment's CRUMBLE_LANES (scalar, avx2, avx512) picks its lane set
 #   -h, --help     this text
 #
 # Installs Debian's lammps (and an mpirun) with apt-get if missing, builds
@@ -51,6 +53,7 @@ while [[ $# -gt 0 ]]; do
     --wait-idle) wait_idle="${2:?--wait-idle needs a value}"; shift 2 ;;
     --json) json=1; shift ;;
     --keep) keep="${2:?--keep needs a directory}"; shift 2 ;;
+    --exe) CRUMBLE="$(realpath "${2:?--exe needs a path}")"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "compare_lammps.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac

@@ -8,6 +8,12 @@ target_compile_definitions(crumble_tests PRIVATE
   CRUMBLE_BINARY="$<TARGET_FILE:crumble>" CRUMBLE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(crumble_tests crumble)
 gtest_discover_tests(crumble_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# A portable build's wide pair-loop copies share no function with the rest (isa_symbols.sh).
+if(NOT CRUMBLE_NATIVE)
+  add_test(NAME IsaSymbols COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/isa_symbols.sh
+           $<TARGET_OBJECTS:crumble_lib>)
+endif()
+add_test(NAME IsaSymbolsSelftest COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/isa_symbols_selftest.sh)
 add_test(NAME FiguresSelftest COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/figures_selftest.sh)
 
 # pytest tests (tests/python) with Debian's python3. A test whose package is missing is

@@ -108,7 +108,9 @@ def figure(progress, path, title):
             n = min(len(r) for r in runs)
             s = [float(runs[0][i]["strain"]) for i in range(n)]
             for row, key in enumerate(("fractal_dimension", "crack_powders")):
-                ys = [[fnum(r[i][key]) for r in runs] for i in range(n)]
+                # D_f of fewer than 20 crack powders says nothing (a few boxes): left out.
+                ys = [[fnum(r[i][key]) if key != "fractal_dimension" or fnum(r[i]["crack_powders"]) >= 20
+                       else math.nan for r in runs] for i in range(n)]
                 m = [statistics.fmean([y for y in v if math.isfinite(y)]) if any(math.isfinite(y) for y in v)
                      else math.nan for v in ys]
                 sd = [statistics.stdev([y for y in v if math.isfinite(y)]) if sum(math.isfinite(y) for y in v) > 1
@@ -118,7 +120,8 @@ def figure(progress, path, title):
                 ax.fill_between(s, [a - b for a, b in zip(m, sd)], [a + b for a, b in zip(m, sd)],
                                 color=line.get_color(), alpha=0.15)
         axes[0][col].set_title(f"chi = {c:g}")
-        axes[0][col].set_ylabel("D_f")
+        axes[0][col].set_ylabel("D_f (of >= 20 crack powders)")
+        axes[0][col].set_ylim(0.8, 2.1)
         axes[1][col].set_ylabel("crack powders")
         axes[1][col].set_xlabel("shear strain")
         axes[0][col].legend(fontsize=8)
