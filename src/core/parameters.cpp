@@ -53,7 +53,7 @@ std::vector<ParamSpec> make_table() {
       real("material.E", "Pa", "4.9e9", 0.0, inf, "Young's modulus (Table 1)", true),
       real("material.nu", "-", "0.23", 0.0, 0.5, "Poisson's ratio (Table 1)"),
       real("material.rho", "kg/m^3", "2.48e3", 0.0, inf, "density (Table 1)", true),
-      real("material.mu", "-", "0.5", 0.0, 10.0, "Coulomb friction coefficient (not in the paper; glass-bead value)"),
+      real("material.mu", "-", "0.1", 0.0, 10.0, "Coulomb friction coefficient (not in the paper; 0.1 from the readings study, docs/fidelity.md)"),
       // contact law
       real("contact.chi", "%", "1.0", 0.0, 50.0, "adhesion strength: d0 = chi/100 (a_i + a_j) (section 2)"),
       real("contact.eta_n", "kg/s", "8.0e-5", 0.0, inf, "normal viscosity, eq. (1) (Table 1)"),

@@ -64,8 +64,10 @@ checkpoint_every = 2000
 snapshot_every = 5000
 )";
 
+// Per process: ctest runs each test in its own process, in parallel, and two of them
+// build the same reference run.
 fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("crumble_rel_" + name);
+  const fs::path d = fs::temp_directory_path() / ("crumble_rel_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
