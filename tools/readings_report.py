@@ -169,6 +169,17 @@ def main(argv=None):
         seeds = sorted({len(v) for v in summ.values()})
         for e in ("drop", "0.3"):
             L.append(claims_row(f"{mu:g}, {e} (seeds {seeds})", by_end[e]))
+    for name, (by_end, summ, _) in data.items():
+        mu = float(name[2:]) / 10.0
+        L += ["", f"mu = {mu:g}, drop end, per point (mean ± sd over seeds):", "",
+              "| chi | Delta | D_f | S_f | >= 6 contacts | crack powders | fragments >= 7 | strain at drop |",
+              "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+        for key in sorted(summ):
+            d = by_end["drop"]
+            L.append(f"| {key[0]:g} | {key[1]:g} | {ms(vals(d, key, 'fractal_dimension'))} | "
+                     f"{ms(vals(d, key, 'free_area_fraction'))} | {ms(vals(d, key, 'six_contact_fraction'))} | "
+                     f"{ms(vals(d, key, 'crack_powders'))} | {ms(vals(d, key, 'fragments_min_cluster'))} | "
+                     f"{ms(vals(summ, key, 'fractured_at_strain'))} |")
     L += ["", "Claims: " + "; ".join(f"**{c}** {t}" for c, t in CLAIMS) + "."]
     text = "\n".join(L) + "\n"
     if a.out == "-":
