@@ -24,7 +24,7 @@ import statistics
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from screening_report import CLAIMS, mean, ms, scores  # noqa: E402
+from screening_report import CLAIMS, ms, scores, vals as point_vals  # noqa: E402
 
 ENDS = ["drop", "0.05", "0.1", "0.2", "0.3"]
 
@@ -79,12 +79,7 @@ def read_point(point_dir):
 
 
 def vals(runs, key, k):
-    out = []
-    for j in runs.get(key, []):
-        v = j.get(k)
-        if isinstance(v, (int, float)) and math.isfinite(v):
-            out.append(float(v))
-    return out
+    return point_vals(runs, key[0], key[1], k)
 
 
 def claims_row(label, runs):

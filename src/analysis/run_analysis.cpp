@@ -78,6 +78,11 @@ RunAnalysis analyze_fracture(const Particles& p, const Box& box,
   return r;
 }
 
+double RunAnalysis::largest_fragment_fraction() const {
+  const auto& fs = fragments.sizes;
+  return fs.empty() ? 0.0 : static_cast<double>(fs[0]) / static_cast<double>(cracks.lost.size());
+}
+
 std::vector<std::pair<std::string, std::string>> RunAnalysis::json_items() const {
   std::vector<std::pair<std::string, std::string>> j;
   j.emplace_back("fractal_dimension", has_fractal ? json_num(boxes.fractal_dimension) : "null");
@@ -93,7 +98,7 @@ std::vector<std::pair<std::string, std::string>> RunAnalysis::json_items() const
   const double n = static_cast<double>(cracks.lost.size());
   j.emplace_back("fragments", json_num(static_cast<std::int64_t>(fs.size())));
   j.emplace_back("fragments_min_cluster", json_num(static_cast<std::int64_t>(fragments.count(min_cluster))));
-  j.emplace_back("largest_fragment_fraction", json_num(fs.empty() ? 0.0 : static_cast<double>(fs[0]) / n));
+  j.emplace_back("largest_fragment_fraction", json_num(largest_fragment_fraction()));
   j.emplace_back("second_fragment_fraction", json_num(fs.size() < 2 ? 0.0 : static_cast<double>(fs[1]) / n));
   {
     std::vector<double> sizes;

@@ -336,12 +336,11 @@ void Experiment::progress_row() {
   if (fresh)
     f << "step,time,strain,shear_force,broken_contacts,crack_powders_before_cut,crack_powders,crack_clusters,"
          "fractal_dimension,fractal_fit_r2,fragments_min_cluster,largest_fragment_fraction,fractured\n";
-  const auto& fs_ = a.fragments.sizes;
   f << fmt::format("{},{:.10g},{:.8g},{:.8g},{},{},{},{},{},{},{},{:.6g},{}\n", e_.step_count, e_.time, strain,
                    -e_.rigid.fx, a.broken_contacts, a.cracks.n_crack, a.cracks.n_kept, a.cracks.cluster_sizes.size(),
                    a.has_fractal ? fmt::format("{:.6g}", a.boxes.fractal_dimension) : "",
                    a.has_fractal ? fmt::format("{:.6g}", a.boxes.r2) : "", a.fragments.count(a.min_cluster),
-                   fs_.empty() ? 0.0 : static_cast<double>(fs_[0]) / static_cast<double>(e_.p.size()),
+                   a.largest_fragment_fraction(),
                    st_.fractured_strain >= 0 ? 1 : 0);
   f.flush();
   if (!f) throw std::runtime_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
@@ -423,14 +422,15 @@ int Experiment::run(std::int64_t max_steps, bool one_stage) {
 
   for (; st_.stage < static_cast<std::int32_t>(ps_.stages.size()); ++st_.stage) {
     const StageConfig& sc = ps_.stages[st_.stage];
-    if (!st_.begun) {
+    const bool starting = !st_.begun;
+    if (starting) {
       begin_stage(sc);
       st_.begun = true;
       if (stage_->writes_timeseries()) timeseries_row(sc);
-      if (stage_->analyze_every(context(), sc) > 0) progress_row();
     }
     auto x = context();
     const std::int64_t analyze_every = stage_->analyze_every(x, sc);
+    if (starting && analyze_every > 0) progress_row();
     Progress prog(fmt::format("{}/{} {}", st_.stage + 1, ps_.stages.size(), sc.type), st_.stage_total,
                   ps_.integer("output.progress_every"));
     auto t_stage = std::chrono::steady_clock::now();

@@ -19,12 +19,7 @@ namespace {
 using crumble::test::Cmd;
 Cmd sh(const std::string& args) { return crumble::test::crumble_cli(args); }
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("crumble_cli_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return crumble::test::scratch_dir("crumble_cli", name); }
 
 const char* pair_case = R"(
 [particles]

@@ -19,12 +19,7 @@ using namespace crumble;
 using crumble::test::shell;
 
 namespace {
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("crumble_movie_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return crumble::test::scratch_dir("crumble_movie", name); }
 
 // Three powders in a periodic 2 x 1 mm box: A moves at 1 m/s in +x, B (fixed group)
 // and C (rigid group) rest. 1000 steps of 1 us, a snapshot every 20 us: 50 frames.

@@ -31,12 +31,7 @@ std::string refusal(const std::vector<char>& f) {
   return "";
 }
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("crumble_ck_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return crumble::test::scratch_dir("crumble_ck", name); }
 }  // namespace
 
 TEST(Checkpoint, SealedContentComesBackExactly) {

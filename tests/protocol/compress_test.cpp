@@ -38,12 +38,7 @@ timeseries_every = 500
 checkpoint_every = 0
 )";
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("crumble_compress_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return crumble::test::scratch_dir("crumble_compress", name); }
 
 struct InProcess {
   ParamSet ps;
@@ -123,15 +118,16 @@ TEST(Compress, ContinuesExactlyFromAMidStageCheckpoint) {
     ASSERT_EQ(full.x->run(), 0);
     // Same run with a checkpoint every 1500 steps, abandoned after 4000 steps; resumed
     // from the checkpoint of step 3000 it must end in the same state, bit for bit.
+    fs::path dir;
     {
       InProcess cut(std::string("cut_") + mode, {m, "output.checkpoint_every=1500"});
       ASSERT_EQ(cut.x->run(4000), 0);
       ASSERT_FALSE(cut.x->finished());
+      dir = cut.dir;
     }
     ParamSet ps = parse_config(compress_case, "case.toml", ".");
     apply_override(ps, m);
     apply_override(ps, "output.checkpoint_every=1500");
-    const fs::path dir = fs::temp_directory_path() / (std::string("crumble_compress_cut_") + mode);
     Log log((dir / "log2.txt").string(), true);
     Experiment x = Experiment::resume(ps, dir.string(), log);
     ASSERT_EQ(x.engine().step_count, 3000);

@@ -51,12 +51,7 @@ timeseries_every = 100
 checkpoint_every = 5000
 )";
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("crumble_exp_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return crumble::test::scratch_dir("crumble_exp", name); }
 
 struct Table {
   std::vector<std::string> header;
@@ -195,11 +190,7 @@ TEST(Experiment, FractureEndStrainRunsOnAndRecordsTheDrop) {
   strain_sets.push_back("stage.fracture.end=\"strain\"");
   const auto a = run_in_process("end_drop", small_case, drop);
   const auto b = run_in_process("end_strain", small_case, strain_sets);
-  auto number = [](const std::string& json, const std::string& key) {
-    const auto at = json.find("\"" + key + "\": ");
-    if (at == std::string::npos) throw std::runtime_error("no " + key);
-    return std::stod(json.substr(at + key.size() + 4));
-  };
+  const auto number = crumble::test::json_number;
   const auto sa = slurp(a.dir / "summary.json"), sb = slurp(b.dir / "summary.json");
   const double fa = number(sa, "fractured_at_strain"), fb = number(sb, "fractured_at_strain");
   EXPECT_GT(fa, 0.0);

@@ -64,14 +64,7 @@ checkpoint_every = 2000
 snapshot_every = 5000
 )";
 
-// Per process: ctest runs each test in its own process, in parallel, and two of them
-// build the same reference run.
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("crumble_rel_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return crumble::test::scratch_dir("crumble_rel", name); }
 
 // Every output file but the log and the checkpoints (which hold wall-clock times), with
 // the wall-clock fields of summary.json blanked.
@@ -310,11 +303,7 @@ TEST(Reliability, FormatTwoCheckpointsStillLoadAndResumeToTheOldResult) {
   for (const char* f : {"config.toml", "checkpoint.bin", "checkpoint_end_fracture.bin", "timeseries.csv"})
     fs::copy_file(src / f, dir / f);
   const auto old = slurp(src / "summary.json");
-  auto number = [](const std::string& json, const std::string& key) {
-    const auto at = json.find("\"" + key + "\": ");
-    if (at == std::string::npos) throw std::runtime_error("no " + key);
-    return std::stoll(json.substr(at + key.size() + 4));
-  };
+  const auto number = crumble::test::json_number;
   {
     const ParamSet ps = load_config((dir / "config.toml").string());
     Log quiet;

@@ -46,9 +46,7 @@ checkpoint_every = 0
 )";
 
 fs::path setup(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("crumble_sweepstop_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
+  const fs::path d = crumble::test::scratch_dir("crumble_sweepstop", name);
   std::ofstream(d / "base.toml") << base_case;
   std::ofstream(d / "sweep.toml") << "base = \"base.toml\"\nchi = [1.0, 2.0]\ndelta = [0.0, 1.0]\nseeds = [5]\n"
                                      "threads_per_run = 1\nparallel = 2\n";

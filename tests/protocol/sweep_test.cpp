@@ -41,9 +41,7 @@ using crumble::test::Cmd;
 Cmd sh(const std::string& cmd) { return crumble::test::shell(cmd); }
 
 fs::path setup(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("crumble_sweep_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
+  const fs::path d = crumble::test::scratch_dir("crumble_sweep", name);
   std::ofstream(d / "base.toml") << tiny_base;
   std::ofstream(d / "sweep.toml") << "base = \"base.toml\"\nchi = [1.0, 3.0]\ndelta = [0.0, 2.0]\nseeds = [5]\n"
                                      "threads_per_run = 1\n[set]\n\"stage.relax.gamma0\" = 0.01\n";

@@ -1,12 +1,14 @@
 #pragma once
 // Running commands from tests: exit code and the combined stdout + stderr.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace crumble::test {
@@ -34,6 +36,22 @@ inline std::string slurp(const std::filesystem::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// A fresh, empty directory TMP/PREFIX_PID_NAME. Per process: ctest runs each test in
+// its own process, in parallel, and tests that build the same fixture must not share it.
+inline std::filesystem::path scratch_dir(const std::string& prefix, const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / (prefix + "_" + std::to_string(::getpid()) + "_" + name);
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+// The number after "KEY": in a JSON text (summary.json); throws if the key is missing.
+inline double json_number(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\": ");
+  if (at == std::string::npos) throw std::runtime_error("no " + key);
+  return std::stod(json.substr(at + key.size() + 4));
 }
 
 }  // namespace crumble::test

@@ -15,10 +15,11 @@ for obj in "${objs[@]}"; do
   found=$((found + 1))
   [[ -f "$obj" ]] || { echo "missing object $obj"; exit 1; }
   # Defined text symbols that another object may define too (weak / unique / global).
-  bad=$(nm -C --defined-only "$obj" | awk '$2 ~ /^[TWVu]$/ { $1 = ""; $2 = ""; print }' | sed 's/^ *//' |
+  syms=$(nm -C --defined-only "$obj")
+  bad=$(awk '$2 ~ /^[TWVu]$/ { $1 = ""; $2 = ""; print }' <<< "$syms" | sed 's/^ *//' |
         grep -v -E '^crumble::(isa_(scalar|avx2|avx512)::|pick_block_(scalar|avx2|avx512)\()' |
         grep -v -E '\b(V4d|V8d|M4|M8)\b' || true)
-  n=$(nm -C --defined-only "$obj" | awk '$2 ~ /^[TWVut]$/' | wc -l)
+  n=$(awk '$2 ~ /^[TWVut]$/' <<< "$syms" | wc -l)
   if [[ -n "$bad" ]]; then
     echo "FAIL $obj defines symbols that other objects may share:"
     echo "$bad" | sed 's/^/  /'
