@@ -74,8 +74,9 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& console) {
   return pid;
 }
 
-// Sends SIGTERM once a run has started its compression; returns the wait status.
-int stop_when_running(pid_t pid, const fs::path& out) {
+// Sends SIGTERM `delay` after a run has started its compression; returns the wait status.
+int stop_when_running(pid_t pid, const fs::path& out,
+                      std::chrono::milliseconds delay = std::chrono::milliseconds(100)) {
   const auto t0 = std::chrono::steady_clock::now();
   for (bool running = false; !running && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60);) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -83,7 +84,7 @@ int stop_when_running(pid_t pid, const fs::path& out) {
       for (const auto& e : fs::directory_iterator(out))
         if (e.is_directory() && slurp(e.path() / "timeseries.csv").find(",compress,") != std::string::npos) running = true;
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  std::this_thread::sleep_for(delay);
   EXPECT_EQ(::kill(pid, SIGTERM), 0);
   int st = 0;
   EXPECT_EQ(waitpid(pid, &st, 0), pid);
@@ -149,15 +150,25 @@ TEST(SweepStop, UnderMpirunToo) {
   const auto d = setup("mpi");
   const std::string exe = CRUMBLE_BINARY;
   const auto sweep = (d / "sweep.toml").string();
-  const std::vector<std::string> mpirun = {"mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2", exe,
-                                           "sweep", sweep, "--out", (d / "cut").string(), "--no-figures"};
-  const int st = stop_when_running(spawn(mpirun, d / "console.txt"), d / "cut");
-  const auto console = slurp(d / "console.txt");
-  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) != 0) << console;  // mpirun reports the stop as a failure
-  EXPECT_NE(console.find("interrupted by SIGTERM"), std::string::npos) << console;
-  EXPECT_GE(check_runs_after_stop(d / "cut"), 1) << console;
+  // mpirun forwards the signal with a delay that, on a loaded machine, can outlast a
+  // sub-second run: an attempt in which every started run finished first shows nothing
+  // about the stop and is repeated in a fresh directory (at most three times).
+  fs::path cut;
+  int stopped = 0;
+  std::string console;
+  for (int attempt = 1; attempt <= 3 && stopped == 0; ++attempt) {
+    cut = d / ("cut" + std::to_string(attempt));
+    const std::vector<std::string> mpirun = {"mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2", exe,
+                                             "sweep", sweep, "--out", cut.string(), "--no-figures"};
+    const int st = stop_when_running(spawn(mpirun, d / "console.txt"), cut, std::chrono::milliseconds(0));
+    console = slurp(d / "console.txt");
+    EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) != 0) << console;  // mpirun reports the stop as a failure
+    EXPECT_NE(console.find("interrupted by SIGTERM"), std::string::npos) << console;
+    stopped = check_runs_after_stop(cut);
+  }
+  EXPECT_GE(stopped, 1) << "in three attempts the signal never reached a running run:\n" << console;
   const auto again = crumble::test::shell("mpirun --allow-run-as-root --oversubscribe -np 2 " + exe + " sweep " + sweep +
-                                          " --out " + (d / "cut").string() + " --no-figures");
+                                          " --out " + cut.string() + " --no-figures");
   ASSERT_EQ(again.code, 0) << again.out;
-  EXPECT_EQ(table(d / "cut" / "sweep.csv"), reference_table());
+  EXPECT_EQ(table(cut / "sweep.csv"), reference_table());
 }
