@@ -2,6 +2,7 @@
 // The subcommands of the `crumble` executable. Each returns the process exit code:
 // 0 success, 1 runtime failure, 2 bad input (config, arguments, files, a damaged or
 // foreign checkpoint), 128 + N stopped cleanly by signal N (SIGTERM: 143, SIGINT: 130).
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,10 +24,13 @@ int run_command(const RunOptions& o);
 void start_run_dir(const ParamSet& ps, const std::string& out, bool force);
 
 struct BenchOptions {
+  std::string system = "lattice";
   int threads = 0;
-  double chi = 0.0;
+  double chi = -1.0;  // < 0: the system's default
+  double delta = 3.0;
+  std::uint64_t seed = 1;
   long steps = 2000;
-  long warmup = 100;
+  long warmup = -1;   // < 0: the system's default
   bool json = false;
   int per_row = 200, rows = 200;
 };

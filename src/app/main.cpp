@@ -23,11 +23,19 @@ int main(int argc, char** argv) {
   run->add_option("--set", ro.sets, "override a parameter: key=value (repeatable); see `crumble params`");
 
   crumble::BenchOptions bo;
-  auto* bench = app.add_subcommand("bench", "throughput on the standard system (40,000 powders, hex lattice)");
+  auto* bench = app.add_subcommand("bench", "throughput of the step (40,000 powders): hex lattice or a sheared packing");
+  bench->add_option("--system", bo.system,
+                    "lattice: equal powders, every pair touching, no rebuilds (the LAMMPS comparison); packing: "
+                    "Delta = 3 dense packing, black layer fixed, gray driven at V_e, run defaults")
+      ->check(CLI::IsMember({"lattice", "packing"}));
   bench->add_option("--threads", bo.threads, "OpenMP threads")->check(CLI::Range(1, 1024));
-  bench->add_option("--chi", bo.chi, "adhesion chi [%]")->check(CLI::Range(0.0, 50.0));
+  bench->add_option("--chi", bo.chi, "adhesion chi [%] (default 0 for lattice, 1 for packing)")
+      ->check(CLI::Range(0.0, 50.0));
+  bench->add_option("--delta", bo.delta, "packing: Delta [%]")->check(CLI::Range(0.0, 30.0));
+  bench->add_option("--seed", bo.seed, "packing: seed of the radii");
   bench->add_option("--steps", bo.steps, "timed steps")->check(CLI::Range(1L, 100000000L));
-  bench->add_option("--warmup", bo.warmup, "warm-up steps")->check(CLI::Range(0L, 100000000L));
+  bench->add_option("--warmup", bo.warmup, "warm-up steps (default 100 for lattice, 5000 for packing)")
+      ->check(CLI::Range(0L, 100000000L));
   bench->add_option("--per-row", bo.per_row, "powders per row")->check(CLI::Range(4, 100000));
   bench->add_option("--rows", bo.rows, "rows (even)")->check(CLI::Range(4, 100000));
   bench->add_flag("--json", bo.json, "print one JSON object");

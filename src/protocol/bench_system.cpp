@@ -3,6 +3,14 @@
 #include <cmath>
 #include <random>
 
+#include <fmt/format.h>
+
+#include "io/config.hpp"
+#include "io/log.hpp"
+#include "protocol/sample.hpp"
+#include "protocol/setup.hpp"
+#include "protocol/stage.hpp"
+
 namespace crumble {
 
 void make_bench_system(Engine& e, const BenchSpec& s) {
@@ -41,6 +49,43 @@ void make_bench_system(Engine& e, const BenchSpec& s) {
   e.set.dt = s.dt;
   e.set.skin = 0.1 * s.a;
   e.init();
+}
+
+std::string make_packing_system(Engine& e, const PackingSpec& s) {
+  // The run defaults (material, contact law, time step, layers, the fracture stage's V_e
+  // and P_1), with the bench's size, Delta, chi and seed.
+  const ParamSet ps = parse_config(fmt::format("[sample]\nnx = {}\nny = {}\ndelta = {}\nseed = {}\nlattice = \"hex\"\n"
+                                               "[contact]\nchi = {}\n[[stage]]\ntype = \"fracture\"\n",
+                                               s.per_row, s.rows, s.delta, s.seed, s.chi),
+                                   "bench packing", ".");
+  SampleSpec ss = sample_spec(ps);
+  ss.jitter = 0.0;
+  Sample smp = make_sample(ss);  // radii as a run draws them; positions replaced below
+  double mean_d = 0.0;
+  for (const double a : smp.p.radius) mean_d += 2.0 * a;
+  mean_d /= static_cast<double>(smp.p.size());
+  const double pitch = s.pitch * mean_d, row = 0.5 * std::sqrt(3.0) * pitch;
+  for (std::size_t n = 0; n < smp.p.size(); ++n) {
+    const int r = static_cast<int>(n) / s.per_row, c = static_cast<int>(n) % s.per_row;
+    smp.p.x[n] = (c + 0.5 + (r % 2 ? 0.5 : 0.0)) * pitch;
+    smp.p.y[n] = 0.5 * pitch + r * row;
+  }
+  e.p = std::move(smp.p);
+  e.box = Box{0.0, s.per_row * pitch, 0.0, (s.rows - 1) * row + pitch, false};
+  e.walls.clear();
+  e.cp = contact_params(ps);
+  const std::string why = choose_time_step(e, ps);
+  e.init();
+  ExperimentState st;
+  Log quiet;
+  quiet.quiet = true;
+  StageContext x{e, st, ps, quiet};
+  x.pick_layers();
+  const StageConfig& fr = ps.stages.front();
+  e.rigid.pressure = fr.real("pressure");
+  e.rigid.free_y = true;
+  e.rigid.vx = fr.real("velocity");
+  return why;
 }
 
 }  // namespace crumble

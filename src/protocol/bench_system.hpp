@@ -1,7 +1,13 @@
 #pragma once
-// The standard throughput system of `crumble bench`: equal powders on a hexagonal
-// lattice, periodic in x and y, random velocities with zero net momentum.
+// The throughput systems of `crumble bench`.
+// lattice: equal powders on a hexagonal lattice, periodic in x and y, random velocities
+//   with zero net momentum, every listed pair touching (docs/lammps_reference.md).
+// packing: what a run spends its time on: the paper's material with the run defaults,
+//   Gaussian radii (Delta), a dense hexagonal packing (pitch = mean diameter, so about
+//   half the neighbours overlap), the black layer fixed and the gray layer driven at
+//   V_e under P_1 as in the fracture stage, the neighbour list rebuilt as it shears.
 #include <cstdint>
+#include <string>
 
 #include "integrate/engine.hpp"
 
@@ -19,5 +25,17 @@ struct BenchSpec {
 
 // Fills e (particles, box, contact params with the paper's material, dt) and calls init().
 void make_bench_system(Engine& e, const BenchSpec& s);
+
+struct PackingSpec {
+  int per_row = 200, rows = 200;
+  double delta = 3.0;        // [%]
+  double chi = 1.0;          // [%]
+  double pitch = 1.0;        // lattice pitch in mean diameters
+  std::uint64_t seed = 1;
+};
+
+// Fills e as above (time step and skin from the run defaults) and calls init(); returns
+// the time step explanation.
+std::string make_packing_system(Engine& e, const PackingSpec& s);
 
 }  // namespace crumble

@@ -139,4 +139,12 @@ TEST(Cli, BenchPrintsJson) {
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("\"particle_steps_per_second\""), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"contacts\": 1200"), std::string::npos) << r.out;  // 400 powders x 6 / 2
+  EXPECT_NE(r.out.find("\"system\": \"lattice\""), std::string::npos) << r.out;
+  const auto p = sh("bench --system packing --steps 20 --warmup 10 --per-row 20 --rows 21 --json --threads 1");
+  ASSERT_EQ(p.code, 0) << p.out;  // odd rows are fine: the packing is not periodic in y
+  EXPECT_NE(p.out.find("\"system\": \"packing\", \"particles\": 420,"), std::string::npos) << p.out;
+  EXPECT_NE(p.out.find("\"chi\": 1,"), std::string::npos) << p.out;  // the paper's chi = 1 by default
+  const auto bad = sh("bench --system crystal");
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.out.find("crystal"), std::string::npos) << bad.out;
 }
