@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "analysis/crack_profile.hpp"
 #include "analysis/layer_contacts.hpp"
 #include "io/crack_map_png.hpp"
 #include "io/json.hpp"
@@ -44,6 +45,7 @@ RunAnalysis analyze_fracture(const Particles& p, const Box& box,
     r.fragments = find_fragments(std::span<const std::int64_t>(p.id), unbroken);
   }
   r.min_cluster = static_cast<std::size_t>(o.min_cluster);
+  r.height_profile = crack_height_profile(p.y, r.cracks.kept);
 
   // Domain: the box width (periodic) and the packing's height.
   double ylo = 1e300, yhi = -1e300;
@@ -106,6 +108,11 @@ std::vector<std::pair<std::string, std::string>> RunAnalysis::json_items() const
       if (s >= min_cluster) sizes.push_back(static_cast<double>(s));
     j.emplace_back("fragment_sizes", json_array(sizes));
   }
+  // Where the cracks are: lowest and highest tenth of the height, and all ten.
+  const bool prof = !height_profile.empty();
+  j.emplace_back("crack_bottom_fraction", prof ? json_num(height_profile.front()) : "null");
+  j.emplace_back("crack_top_fraction", prof ? json_num(height_profile.back()) : "null");
+  j.emplace_back("crack_height_profile", json_array(height_profile));
   if (has_fractal) {
     std::vector<double> counts(boxes.counts.begin(), boxes.counts.end());
     JsonObject fit;

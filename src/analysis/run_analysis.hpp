@@ -30,6 +30,9 @@ struct RunAnalysis {
   std::size_t min_cluster = 7;
   bool has_fractal = false;  // false when fewer than 2 crack powders remain
   std::size_t initial_contacts = 0, broken_contacts = 0;
+  // Share of the kept crack powders per tenth of the height (analysis/crack_profile.hpp);
+  // empty when none is kept.
+  std::vector<double> height_profile;
   // Share of all powders in the largest fragment (0 if none).
   double largest_fragment_fraction() const;
   // Keys for summary.json (fractal_dimension, fractal_fit_r2, crack_powders, ...).

@@ -189,7 +189,7 @@ void write_sweep_tables(const SweepPlan& plan) {
                                          "crack_powders",      "crack_clusters",        "broken_contacts",
                                          "fragments",          "fragments_min_cluster", "largest_fragment_fraction",
                                          "second_fragment_fraction", "peak_shear_strain", "fractured_at_strain",
-                                         "wall_seconds"};
+                                         "crack_bottom_fraction", "crack_top_fraction", "wall_seconds"};
   std::ofstream csv(fs::path(plan.out) / "sweep.csv");
   csv << "chi,delta,seed,run_dir,status";
   for (const auto& k : keys) csv << "," << k;
@@ -197,7 +197,8 @@ void write_sweep_tables(const SweepPlan& plan) {
   // Per (chi, Delta): mean and sample standard deviation over the seeds.
   const std::vector<std::string> stat_keys = {"fractal_dimension", "free_area_fraction", "six_contact_fraction",
                                               "mean_coordination", "crack_powders",       "crack_clusters",
-                                              "fragments_min_cluster", "largest_fragment_fraction"};
+                                              "fragments_min_cluster", "largest_fragment_fraction",
+                                              "crack_bottom_fraction", "crack_top_fraction"};
   std::map<std::pair<double, double>, std::map<std::string, std::vector<double>>> vals;
   for (const auto& pt : plan.points) {
     const fs::path sum = fs::path(plan.out) / pt.name / "summary.json";

@@ -3,6 +3,8 @@
 // identity after SIGKILL, and the run's error paths.
 #include <gtest/gtest.h>
 
+#include <numeric>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -140,6 +142,25 @@ TEST(Experiment, StagesOnASmallSample) {
   for (const char* k : {"\"fractal_dimension\"", "\"free_area_fraction\"", "\"crack_powders\"", "\"crack_clusters\"",
                         "\"fractal_fit_r2\"", "\"wall_seconds\""})
     EXPECT_NE(summary.find(k), std::string::npos) << k;
+  // Where the cracks are: ten shares of the kept crack powders, summing to 1, the first
+  // and last also as crack_bottom_fraction and crack_top_fraction.
+  ASSERT_GT(crumble::test::json_number(summary, "crack_powders"), 0) << summary;  // 37 here
+  {
+    const auto at = summary.find("\"crack_height_profile\": [");
+    ASSERT_NE(at, std::string::npos) << summary;
+    std::vector<double> share;
+    for (std::size_t q = summary.find('[', at) + 1; share.size() < 11;) {
+      std::size_t used = 0;
+      share.push_back(std::stod(summary.substr(q), &used));
+      q += used;
+      if (summary[q] == ']') break;
+      q += 2;  // ", "
+    }
+    ASSERT_EQ(share.size(), 10u);
+    EXPECT_NEAR(std::accumulate(share.begin(), share.end(), 0.0), 1.0, 1e-12);
+    EXPECT_EQ(crumble::test::json_number(summary, "crack_bottom_fraction"), share.front());
+    EXPECT_EQ(crumble::test::json_number(summary, "crack_top_fraction"), share.back());
+  }
   EXPECT_TRUE(fs::exists(r.dir / "crack_map.png"));
   EXPECT_TRUE(fs::exists(r.dir / "snapshots.pvd"));
 }
@@ -167,7 +188,9 @@ TEST(Experiment, FractureProgressRowsEveryStrainStepLastOneIsTheSummary) {
   EXPECT_EQ(t.rows[0][cb], "0");
   for (std::size_t k = 1; k < t.rows.size(); ++k) {
     EXPECT_GT(std::stoll(t.rows[k][cstep]), std::stoll(t.rows[k - 1][cstep]));
-    if (k <= 5) EXPECT_NEAR(std::stod(t.rows[k][cs]), 0.01 * static_cast<double>(k), 1e-4) << k;
+    if (k <= 5) {
+      EXPECT_NEAR(std::stod(t.rows[k][cs]), 0.01 * static_cast<double>(k), 1e-4) << k;
+    }
     EXPECT_EQ(t.rows[k][cf], "0");  // the default drop criterion never held here (summary: null)
   }
   EXPECT_NEAR(std::stod(t.rows.back()[cs]), 0.05, 1e-4);
