@@ -175,6 +175,23 @@ def main(argv=None):
                      f"{ms(vals(d, key, 'free_area_fraction'))} | {ms(vals(d, key, 'six_contact_fraction'))} | "
                      f"{ms(vals(d, key, 'crack_powders'))} | {ms(vals(d, key, 'fragments_min_cluster'))} | "
                      f"{ms(vals(summ, key, 'fractured_at_strain'))} |")
+    # Reading 7: where the cracks are (summary.json at the stage end, strain 0.3; runs
+    # made before the key existed get it from `crumble analyze RUN_DIR`).
+    L += ["", "### Reading 7: where the cracks are, at strain 0.3", "",
+          "Share of the kept crack powders in the lowest tenth of the height (the black layer and "
+          "above it), the highest tenth (gray layer and below it) and the middle four tenths "
+          "(evenly scattered cracks: 0.1, 0.1, 0.4); mean ± sd over seeds.", "",
+          "| chi | Delta | " + " | ".join(f"mu {float(n[2:]) / 10:g}: bottom / top / middle" for n in data) + " |",
+          "| --- | --- | " + " | ".join("---" for _ in data) + " |"]
+    keys = sorted(set().union(*(set(v[1]) for v in data.values())))
+    for key in keys:
+        cells = []
+        for name, (_, summ, _) in data.items():
+            runs = [j for j in summ.get(key, []) if j.get("crack_height_profile")]
+            mid = [sum(j["crack_height_profile"][3:7]) for j in runs]
+            cells.append(f"{ms([j['crack_bottom_fraction'] for j in runs])} / "
+                         f"{ms([j['crack_top_fraction'] for j in runs])} / {ms(mid)}" if runs else "-")
+        L.append(f"| {key[0]:g} | {key[1]:g} | " + " | ".join(cells) + " |")
     L += ["", "Claims: " + "; ".join(f"**{c}** {t}" for c, t in CLAIMS) + "."]
     text = "\n".join(L) + "\n"
     if a.out == "-":
