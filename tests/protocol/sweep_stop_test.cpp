@@ -158,8 +158,8 @@ TEST(SweepStop, UnderMpirunToo) {
   std::string console;
   for (int attempt = 1; attempt <= 3 && stopped == 0; ++attempt) {
     cut = d / ("cut" + std::to_string(attempt));
-    const std::vector<std::string> mpirun = {"mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2", exe,
-                                             "sweep", sweep, "--out", cut.string(), "--no-figures"};
+    auto mpirun = crumble::test::mpirun_args();
+    mpirun.insert(mpirun.end(), {exe, "sweep", sweep, "--out", cut.string(), "--no-figures"});
     const int st = stop_when_running(spawn(mpirun, d / "console.txt"), cut, std::chrono::milliseconds(0));
     console = slurp(d / "console.txt");
     EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) != 0) << console;  // mpirun reports the stop as a failure
@@ -167,7 +167,7 @@ TEST(SweepStop, UnderMpirunToo) {
     stopped = check_runs_after_stop(cut);
   }
   EXPECT_GE(stopped, 1) << "in three attempts the signal never reached a running run:\n" << console;
-  const auto again = crumble::test::shell("mpirun --allow-run-as-root --oversubscribe -np 2 " + exe + " sweep " + sweep +
+  const auto again = crumble::test::shell(crumble::test::mpirun_command() + exe + " sweep " + sweep +
                                           " --out " + cut.string() + " --no-figures");
   ASSERT_EQ(again.code, 0) << again.out;
   EXPECT_EQ(table(cut / "sweep.csv"), reference_table());

@@ -75,7 +75,7 @@ TEST(Sweep, SerialAndTwoMpiRanksGiveTheSameTable) {
   int rows = 0;
   while (std::getline(sm, row)) ++rows;
   EXPECT_EQ(rows, 4);
-  const auto mpi = sh("mpirun --allow-run-as-root --oversubscribe -np 2 " + exe + " sweep " + (d / "sweep.toml").string() +
+  const auto mpi = sh(crumble::test::mpirun_command() + exe + " sweep " + (d / "sweep.toml").string() +
                       " --out " + (d / "mpi").string() + " --no-figures");
   ASSERT_EQ(mpi.code, 0) << mpi.out;
   EXPECT_EQ(t, table(d / "mpi" / "sweep.csv"));

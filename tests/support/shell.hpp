@@ -10,8 +10,26 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace crumble::test {
+
+// `mpirun` with 2 local ranks, as the MPI tests start it. In the sanitizer build the
+// ranks run without leak checking: Open MPI unloads its components in MPI_Finalize, so
+// what they keep until exit cannot be named (or suppressed) when LeakSanitizer looks;
+// address and undefined-behaviour checks stay on (docs/reliability.md).
+inline std::vector<std::string> mpirun_args() {
+  std::vector<std::string> a = {"mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2"};
+#ifdef __SANITIZE_ADDRESS__
+  a.insert(a.end(), {"-x", "ASAN_OPTIONS=detect_leaks=0:detect_stack_use_after_return=1"});
+#endif
+  return a;
+}
+inline std::string mpirun_command() {
+  std::string c;
+  for (const auto& w : mpirun_args()) c += w + " ";
+  return c;
+}
 
 struct Cmd {
   int code;
