@@ -21,10 +21,14 @@ run = crumble.read_run(a.run_dir)  # at checkpoint_end_fracture.bin
 p = run.particles()
 s = run.summary
 print(f"{len(p['x'])} powders, {run.step} steps, t = {run.time:.6g} s")
-print(f"summary.json: D_f = {s['fractal_dimension']}, crack powders {s['crack_powders']}, "
+def num(v):  # JSON gives 2 for 2.0, and null when no D_f was fitted
+    return "none" if v is None else f"{float(v):.6g}"
+
+
+print(f"summary.json: D_f = {num(s['fractal_dimension'])}, crack powders {s['crack_powders']}, "
       f"S_f = {s['free_area_fraction']}")
 r = run.analyze(min_cluster=a.min_cluster)
-print(f"from arrays:  D_f = {r['fractal_dimension']}, crack powders {r['crack_powders']} in "
+print(f"from arrays:  D_f = {num(r['fractal_dimension'])}, crack powders {r['crack_powders']} in "
       f"{r['crack_clusters']} clusters, {r['broken_contacts']} of {r['initial_contacts']} contacts broken, "
       f"{r['fragments']} fragments (the largest {100 * r['largest_fragment_fraction']:.1f}% of the powders)")
 speed = np.hypot(p["vx"], p["vy"])

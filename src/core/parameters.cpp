@@ -65,7 +65,7 @@ std::vector<ParamSpec> make_table() {
              "departure branch: overlap below its maximum (docs/fidelity.md), or dd/dt < 0"),
       // time step
       {"time.dt", ParamKind::RealOrAuto, "s", "\"auto\"", 0.0, 1.0, {}, "time step, or \"auto\"", true},
-      real("time.safety", "-", "0.02", 0.0, 0.2, "auto dt as a fraction of the stiffest contact period", true),
+      real("time.safety", "-", "0.04", 0.0, 0.2, "auto dt as a fraction of the stiffest contact period (docs/performance.md: the convergence study)", true),
       real("time.overlap_factor", "-", "2.0", 0.0, 100.0, "auto dt: largest overlap expected, in units of d0"),
       real("time.overlap_floor", "%", "1.0", 0.0, 50.0, "auto dt: lower bound of that overlap, % of the diameter",
            true),

@@ -37,6 +37,7 @@ def test_sweep_draws_fig4(tmp_path):
 def test_read_run_reports_the_summary(tiny_run, tmp_path):
     out = run([EX / "read_run.py", tiny_run, "--plot", tmp_path / "c.png"])
     s = json.load(open(tiny_run / "summary.json"))
-    assert f"from arrays:  D_f = {s['fractal_dimension']}, crack powders {s['crack_powders']}" in out
+    d = "none" if s["fractal_dimension"] is None else f"{float(s['fractal_dimension']):.6g}"
+    assert f"from arrays:  D_f = {d}, crack powders {s['crack_powders']}" in out
     assert "144 powders" in out
     assert (tmp_path / "c.png").read_bytes()[:4] == b"\x89PNG"
