@@ -325,7 +325,7 @@ TEST(Reliability, FormatTwoCheckpointsStillLoadAndResumeToTheOldResult) {
     if (e.path().filename().string().rfind("end_fracture", 0) == 0 && e.path().extension() == ".dump")
       dump = slurp(e.path());
   // The atoms' columns after the id (the old build numbered ids from 0, this one from 1).
-  auto atoms = [](const std::string& text) {
+  [[maybe_unused]] auto atoms = [](const std::string& text) {
     std::istringstream in(text.substr(text.find("ITEM: ATOMS")));
     std::string line, out;
     std::getline(in, line);
