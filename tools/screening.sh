@@ -6,28 +6,31 @@
 #   tools/screening.sh                 chi 1 and 5 for seeds 1, 2, 3; then chi 3
 #   CHI_GROUPS="1.0,5.0" SEEDS="1" tools/screening.sh
 #   POINTS=docs/fidelity/screening/chosen.toml tools/screening.sh   (the confirmation point)
+#   DESIGN=screening_mu01 tools/screening.sh   (the second round, mu = 0.1: docs/fidelity/screening_mu01)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exe=${CRUMBLE_EXE:-build/release/crumble}
-src=docs/fidelity/screening
+design=${DESIGN:-screening}
+src=docs/fidelity/$design
+base=$PWD/docs/fidelity/screening/base.toml
 read -r -a groups <<< "${CHI_GROUPS:-1.0,5.0 3.0}"
 read -r -a seeds <<< "${SEEDS:-1 2 3}"
-mkdir -p runs/screening
+mkdir -p runs/$design
 for g in "${groups[@]}"; do
   for s in "${seeds[@]}"; do
     for f in ${POINTS:-"$src"/cfg*.toml}; do
       n=$(basename "$f" .toml)
-      tmp=runs/screening/.${n}_chi${g//,/_}_seed$s.toml
-      sed -e "s|^base = \"base.toml\"|base = \"$PWD/$src/base.toml\"|" \
-          -e "s|^out = .*|out = \"$PWD/runs/screening/$n\"|" \
+      tmp=runs/$design/.${n}_chi${g//,/_}_seed$s.toml
+      sed -e "s|^base = .*|base = \"$base\"|" \
+          -e "s|^out = .*|out = \"$PWD/runs/$design/$n\"|" \
           -e "s|^chi = .*|chi = [$g]|" \
           -e "s|^seeds = .*|seeds = [$s]|" "$f" > "$tmp"
       echo "== $(date +%T) $n chi $g seed $s"
-      "$exe" sweep "$tmp" --no-figures >> "runs/screening/$n.log" 2>&1 || echo "   (some runs failed: runs/screening/$n.log)"
+      "$exe" sweep "$tmp" --no-figures >> "runs/$design/$n.log" 2>&1 || echo "   (some runs failed: runs/$design/$n.log)"
     done
   done
 done
-for f in "$src"/cfg*.toml "$src"/chosen.toml; do
+for f in "$src"/cfg*.toml $(ls "$src"/chosen.toml 2>/dev/null); do
   "$exe" sweep "$f" --no-figures > /dev/null 2>&1 || true
 done
-echo "== $(date +%T) done: runs/screening/cfg*/sweep.csv"
+echo "== $(date +%T) done: runs/$design/cfg*/sweep.csv"

@@ -37,7 +37,7 @@ def read_design(design_dir):
             continue
         name = os.path.splitext(os.path.basename(path))[0]
         text = open(path).read()
-        m = re.search(r"#\s+((?:[A-G][+-]\s*){7})", text)
+        m = re.search(r"#\s+((?:[A-G][+-]\s*){6,7})", text)  # 7 factors, or 6 in the mu = 0.1 round
         signs[name] = {t[0]: (1 if t[1] == "+" else -1) for t in m.group(1).split()} if m else {}
         sets[name] = re.findall(r'^"([^"]+)"\s*=\s*(.+)$', text, re.M)
     return signs, sets
@@ -148,6 +148,8 @@ def main(argv=None):
     lines.append("| factor | " + " | ".join(c for c, _ in CLAIMS) + " |")
     lines.append("| --- | " + " | ".join("---" for _ in CLAIMS) + " |")
     for f in "ABCDEFG":
+        if not any(f in signs[k] for k in signs):
+            continue  # not a factor of this design (F, mu, in the second round)
         row = []
         for c, _ in CLAIMS:
             design = [k for k in all_scores if k.startswith("cfg")]  # the confirmation point is not in the design
