@@ -10,6 +10,9 @@ of strain (fracture_progress.csv). Each fracture end is read from the same runs:
   drop   the first row at or after the strain where the shear-drop criterion held
          (what stage.fracture.end = "drop" stops at, to within 0.01 of strain); a run
          where it never held ends at 0.3, as the drop ending does
+  sat    the first row where the crack powders grew by at most 2% over the last 0.04
+         of strain (a saturation end, for samples whose shear force never drops: the
+         200 x 200 runs); the last row if that never happens
   0.05, 0.1, 0.2, 0.3   the row at that strain
 The paper's claims are scored as in tools/screening_report.py (same functions).
 """
@@ -26,7 +29,8 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from screening_report import CLAIMS, ms, scores, vals as point_vals  # noqa: E402
 
-ENDS = ["drop", "0.05", "0.1", "0.2", "0.3"]
+ENDS = ["drop", "sat", "0.05", "0.1", "0.2", "0.3"]
+SAT_WINDOW, SAT_GROWTH = 0.04, 0.02
 
 
 def read_progress(run_dir):
@@ -38,6 +42,14 @@ def row_at(rows, end):
     if end == "drop":
         for r in rows:
             if r["fractured"] == "1":
+                return r
+        return rows[-1]
+    if end == "sat":
+        for i, r in enumerate(rows):
+            s = float(r["strain"])
+            before = [x for x in rows[:i] if float(x["strain"]) <= s - SAT_WINDOW + 1e-9]
+            c1 = float(r["crack_powders"])
+            if before and c1 > 0 and c1 - float(before[-1]["crack_powders"]) <= SAT_GROWTH * c1:
                 return r
         return rows[-1]
     s = float(end)
@@ -158,11 +170,11 @@ def main(argv=None):
         if a.figure:
             figure(prog, a.figure, "D_f and crack powders against strain (mu = 0.5; mean ± sd over seeds)")
             L += [f"Figure: `{a.figure}`.", ""]
-    L += ["### Reading 5: mu, scored at the drop end and at strain 0.3", "", head.replace("| |", "| mu, end |", 1), sep]
+    L += ["### Reading 5: mu, scored at the drop end, the saturation end and at strain 0.3", "", head.replace("| |", "| mu, end |", 1), sep]
     for name, (by_end, summ, _) in data.items():
         mu = float(name[2:]) / 10.0
         seeds = sorted({len(v) for v in summ.values()})
-        for e in ("drop", "0.3"):
+        for e in ("drop", "sat", "0.3"):
             L.append(claims_row(f"{mu:g}, {e} (seeds {seeds})", by_end[e]))
     for name, (by_end, summ, _) in data.items():
         mu = float(name[2:]) / 10.0
