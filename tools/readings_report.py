@@ -47,7 +47,7 @@ def row_at(rows, end):
     if end == "sat":
         for i, r in enumerate(rows):
             s = float(r["strain"])
-            before = [x for x in rows[:i] if float(x["strain"]) <= s - SAT_WINDOW + 1e-9]
+            before = [x for x in rows[:i] if float(x["strain"]) <= s - SAT_WINDOW + 1e-4]  # rows sit a hair below their nominal strain
             c1 = float(r["crack_powders"])
             if before and c1 > 0 and c1 - float(before[-1]["crack_powders"]) <= SAT_GROWTH * c1:
                 return r
