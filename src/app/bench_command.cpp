@@ -19,7 +19,7 @@ int bench_command(const BenchOptions& o) {
     return 2;
   }
   const bool packing = o.system == "packing";
-  const double chi = o.chi >= 0 ? o.chi : (packing ? 1.0 : 0.0);
+  const double chi = o.chi >= 0 ? o.chi : (packing ? PackingSpec{}.chi : BenchSpec{}.chi);
   const long warmup = o.warmup >= 0 ? o.warmup : (packing ? 5000 : 100);
   Engine e;
   if (packing) {

@@ -51,7 +51,7 @@ void make_bench_system(Engine& e, const BenchSpec& s) {
   e.init();
 }
 
-std::string make_packing_system(Engine& e, const PackingSpec& s) {
+void make_packing_system(Engine& e, const PackingSpec& s) {
   // The run defaults (material, contact law, time step, layers, the fracture stage's V_e
   // and P_1), with the bench's size, Delta, chi and seed.
   const ParamSet ps = parse_config(fmt::format("[sample]\nnx = {}\nny = {}\ndelta = {}\nseed = {}\nlattice = \"hex\"\n"
@@ -74,7 +74,7 @@ std::string make_packing_system(Engine& e, const PackingSpec& s) {
   e.box = Box{0.0, s.per_row * pitch, 0.0, (s.rows - 1) * row + pitch, false};
   e.walls.clear();
   e.cp = contact_params(ps);
-  const std::string why = choose_time_step(e, ps);
+  choose_time_step(e, ps);
   e.init();
   ExperimentState st;
   Log quiet;
@@ -85,7 +85,6 @@ std::string make_packing_system(Engine& e, const PackingSpec& s) {
   e.rigid.pressure = fr.real("pressure");
   e.rigid.free_y = true;
   e.rigid.vx = fr.real("velocity");
-  return why;
 }
 
 }  // namespace crumble

@@ -7,7 +7,6 @@
 //   half the neighbours overlap), the black layer fixed and the gray layer driven at
 //   V_e under P_1 as in the fracture stage, the neighbour list rebuilt as it shears.
 #include <cstdint>
-#include <string>
 
 #include "integrate/engine.hpp"
 
@@ -34,8 +33,7 @@ struct PackingSpec {
   std::uint64_t seed = 1;
 };
 
-// Fills e as above (time step and skin from the run defaults) and calls init(); returns
-// the time step explanation.
-std::string make_packing_system(Engine& e, const PackingSpec& s);
+// Fills e as above (time step and skin from the run defaults) and calls init().
+void make_packing_system(Engine& e, const PackingSpec& s);
 
 }  // namespace crumble

@@ -4,7 +4,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <cstring>
 #include <stdexcept>
 
 #include "contact/pair_block.hpp"
@@ -105,13 +104,6 @@ TEST(PairKernel, BitwiseIdenticalForOneAndTwoThreads) {
     const Engine a = run(1), b = run(2);
     omp_set_num_threads(before);
     ASSERT_GT(a.rebuilds, 1);
-    ASSERT_EQ(a.p.size(), b.p.size());
-    for (auto v : {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy, &Particles::omega}) {
-      const auto& va = a.p.*v;
-      const auto& vb = b.p.*v;
-      EXPECT_EQ(0, std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)));
-    }
-    EXPECT_EQ(a.p.id, b.p.id);
-    EXPECT_EQ(a.contacts().ds, b.contacts().ds);
+    crumble::test::expect_same_state(a, b);
   }
 }

@@ -6,10 +6,10 @@
 #include <omp.h>
 
 #include <cmath>
-#include <cstring>
 #include <numeric>
 
 #include "protocol/bench_system.hpp"
+#include "support/engine_builders.hpp"
 
 using namespace crumble;
 
@@ -93,12 +93,6 @@ TEST(BenchSystem, PackingGivesTheSameBitsOnOneAndTwoThreads) {
   const Engine a = run(1), b = run(2);
   omp_set_num_threads(before);
   ASSERT_GT(a.rebuilds, 1);
-  ASSERT_EQ(a.p.size(), b.p.size());
-  EXPECT_EQ(a.p.id, b.p.id);
-  for (auto v : {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy, &Particles::omega}) {
-    const auto& va = a.p.*v;
-    const auto& vb = b.p.*v;
-    EXPECT_EQ(0, std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)));
-  }
+  crumble::test::expect_same_state(a, b);
   EXPECT_EQ(a.rigid.y_disp, b.rigid.y_disp);
 }

@@ -1,6 +1,9 @@
 #pragma once
 // Small engines for tests.
+#include <gtest/gtest.h>
+
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "integrate/engine.hpp"
@@ -57,6 +60,19 @@ inline void random_packing(Engine& e, int nx, int ny, double a0, double spread, 
               rho, static_cast<std::int64_t>(e.p.size()));
     }
   e.box = Box{0.0, nx * h, 0.0, ny * h, periodic_y};
+}
+
+// Two engines hold the same state bit for bit: powders (ids, positions, velocities,
+// spins) and the tangential springs of their contacts (for thread-count identity).
+inline void expect_same_state(const Engine& a, const Engine& b) {
+  ASSERT_EQ(a.p.size(), b.p.size());
+  EXPECT_EQ(a.p.id, b.p.id);
+  for (auto v : {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy, &Particles::omega}) {
+    const auto& va = a.p.*v;
+    const auto& vb = b.p.*v;
+    EXPECT_EQ(0, std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)));
+  }
+  EXPECT_EQ(a.contacts().ds, b.contacts().ds);
 }
 
 }  // namespace crumble::test
