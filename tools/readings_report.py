@@ -13,6 +13,7 @@ of strain (fracture_progress.csv). Each fracture end is read from the same runs:
   sat    the first row where the crack powders grew by at most 2% over the last 0.04
          of strain (a saturation end, for samples whose shear force never drops: the
          200 x 200 runs); the last row if that never happens
+  either the earlier of drop and sat (stage.fracture.end = "drop_or_saturation")
   0.05, 0.1, 0.2, 0.3   the row at that strain
 The paper's claims are scored as in tools/screening_report.py (same functions).
 """
@@ -29,7 +30,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from screening_report import CLAIMS, ms, scores, vals as point_vals  # noqa: E402
 
-ENDS = ["drop", "sat", "0.05", "0.1", "0.2", "0.3"]
+ENDS = ["drop", "sat", "either", "0.05", "0.1", "0.2", "0.3"]
 SAT_WINDOW, SAT_GROWTH = 0.04, 0.02
 
 
@@ -44,6 +45,8 @@ def row_at(rows, end):
             if r["fractured"] == "1":
                 return r
         return rows[-1]
+    if end == "either":
+        return min(row_at(rows, "drop"), row_at(rows, "sat"), key=lambda r: float(r["strain"]))
     if end == "sat":
         for i, r in enumerate(rows):
             s = float(r["strain"])
@@ -174,7 +177,7 @@ def main(argv=None):
     for name, (by_end, summ, _) in data.items():
         mu = float(name[2:]) / 10.0
         seeds = sorted({len(v) for v in summ.values()})
-        for e in ("drop", "sat", "0.3"):
+        for e in ("drop", "sat", "either", "0.3"):
             L.append(claims_row(f"{mu:g}, {e} (seeds {seeds})", by_end[e]))
     for name, (by_end, summ, _) in data.items():
         mu = float(name[2:]) / 10.0

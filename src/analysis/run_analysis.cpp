@@ -10,16 +10,28 @@
 
 namespace crumble {
 
-RunAnalysis analyze_fracture(const Particles& p, const Box& box,
-                             const std::vector<std::pair<std::int64_t, std::int64_t>>& initial,
-                             const std::vector<std::pair<std::int64_t, std::int64_t>>& final_contacts,
-                             const RunAnalysisOptions& o) {
-  RunAnalysis r;
+CrackResult find_run_cracks(const Particles& p, const Box& box,
+                            const std::vector<std::pair<std::int64_t, std::int64_t>>& initial,
+                            const std::vector<std::pair<std::int64_t, std::int64_t>>& final_contacts,
+                            int lost_contacts, int min_cluster) {
   std::vector<ContactPair> ini, fin;
   ini.reserve(initial.size());
   fin.reserve(final_contacts.size());
   for (const auto& [a, b] : initial) ini.push_back({a, b});
   for (const auto& [a, b] : final_contacts) fin.push_back({a, b});
+  // Contacts inside the boundary layers never break but connect clusters along them.
+  for (const auto& [a, b] : layer_contacts(p, box)) {
+    ini.push_back({a, b});
+    fin.push_back({a, b});
+  }
+  return find_cracks(std::span<const std::int64_t>(p.id), ini, fin, CrackOptions{lost_contacts, min_cluster});
+}
+
+RunAnalysis analyze_fracture(const Particles& p, const Box& box,
+                             const std::vector<std::pair<std::int64_t, std::int64_t>>& initial,
+                             const std::vector<std::pair<std::int64_t, std::int64_t>>& final_contacts,
+                             const RunAnalysisOptions& o) {
+  RunAnalysis r;
   r.initial_contacts = initial.size();
   {
     std::vector<std::pair<std::int64_t, std::int64_t>> lost;
@@ -27,12 +39,7 @@ RunAnalysis analyze_fracture(const Particles& p, const Box& box,
                         std::back_inserter(lost));
     r.broken_contacts = lost.size();
   }
-  // Contacts inside the boundary layers never break but connect clusters along them.
-  for (const auto& [a, b] : layer_contacts(p, box)) {
-    ini.push_back({a, b});
-    fin.push_back({a, b});
-  }
-  r.cracks = find_cracks(std::span<const std::int64_t>(p.id), ini, fin, CrackOptions{o.lost_contacts, o.min_cluster});
+  r.cracks = find_run_cracks(p, box, initial, final_contacts, o.lost_contacts, o.min_cluster);
   {
     // Fragments: pieces held together by the contacts that never broke (initial and
     // still touching); contacts formed during the shear do not heal a crack here.

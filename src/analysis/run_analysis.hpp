@@ -44,4 +44,11 @@ RunAnalysis analyze_fracture(const Particles& p, const Box& box,
                              const std::vector<std::pair<std::int64_t, std::int64_t>>& final_contacts,
                              const RunAnalysisOptions& o);
 
+// The crack powders alone, exactly as analyze_fracture finds them (the layers' own
+// contacts join clusters along them); for the fracture stage's saturation end.
+CrackResult find_run_cracks(const Particles& p, const Box& box,
+                            const std::vector<std::pair<std::int64_t, std::int64_t>>& initial,
+                            const std::vector<std::pair<std::int64_t, std::int64_t>>& final_contacts,
+                            int lost_contacts, int min_cluster);
+
 }  // namespace crumble

@@ -124,8 +124,11 @@ std::vector<ParamSpec> make_table() {
       real("stage.fracture.drop_fraction", "-", "0.3", 0.0, 1.0, "fractured: shear force below this fraction of its peak"),
       real("stage.fracture.hold_strain", "-", "0.02", 0.0, 10.0, "... held over this much strain"),
       real("stage.fracture.max_strain", "-", "0.3", 0.0, 100.0, "strain limit: stop here if not fractured before", true),
-      choice("stage.fracture.end", "\"drop\"", {"drop", "strain"},
-             "drop: stop when fractured (shear-force drop) or at max_strain; strain: run to max_strain, the drop's strain recorded"),
+      choice("stage.fracture.end", "\"drop_or_saturation\"", {"drop", "saturation", "drop_or_saturation", "strain"},
+             "stop at the shear-force drop, at crack saturation, at whichever comes first, or only at max_strain (both strains recorded)"),
+      real("stage.fracture.saturation_strain", "-", "0.04", 0.0, 10.0, "saturated: crack powders grew by at most saturation_growth over this much strain", true),
+      real("stage.fracture.saturation_growth", "-", "0.02", 0.0, 10.0, "... as a fraction of the crack powders now"),
+      real("stage.fracture.saturation_every", "-", "0.01", 0.0, 10.0, "crack powders counted every this much strain (saturation_strain a multiple of it)", true),
       integer("stage.fracture.window", "steps", "2000", 1, 1e9, "shear force averaged over windows of N steps"),
       flag("stage.fracture.adhesion", "true", "adhesion on during this stage"),
   };

@@ -75,6 +75,7 @@ void put_state(BinaryWriter& w, const ExperimentState& s) {
   w.put(s.wall_before);
   w.put(s.peak_strain);
   w.put(s.fractured_strain);
+  w.put(s.saturated_strain);
   w.put<std::uint64_t>(s.done.size());
   for (const auto& r : s.done) {
     w.put_str(r.type);
@@ -103,6 +104,7 @@ void get_state(BinaryReader& r, ExperimentState& s, std::uint32_t version) {
     s.peak_strain = r.get<double>();
     s.fractured_strain = r.get<double>();
   }
+  if (version >= 4) s.saturated_strain = r.get<double>();
   const auto n = r.get<std::uint64_t>();
   if (n > 1024) throw std::runtime_error(fmt::format("inconsistent content: {} stage records", n));
   s.done.resize(n);
@@ -176,7 +178,7 @@ Experiment Experiment::decode(const ParamSet& ps, std::string out_dir, const std
         throw std::runtime_error("contact ids out of range");
     if (x.st_.begun) {
       x.stage_ = make_stage(ps.stages.at(static_cast<std::size_t>(x.st_.stage)).type);
-      x.stage_->load(r);
+      x.stage_->load(r, version);
     }
     const auto npvd = r.get<std::uint64_t>();
     for (std::uint64_t k = 0; k < npvd; ++k) {
@@ -387,6 +389,7 @@ void Experiment::write_summary(double wall_total) {
       .num("six_contact_fraction", st_.six_fraction >= 0 ? st_.six_fraction : NAN)
       .num("peak_shear_strain", st_.peak_strain >= 0 ? st_.peak_strain : NAN)
       .num("fractured_at_strain", st_.fractured_strain >= 0 ? st_.fractured_strain : NAN)
+      .num("saturated_at_strain", st_.saturated_strain >= 0 ? st_.saturated_strain : NAN)
       .raw("parameters", params.text());
   for (const auto& [k, v] : analysis_items_) j.raw(k, v);
   const std::string text = j.text(2) + "\n";

@@ -44,6 +44,7 @@ struct ExperimentState {
   double wall_before = 0.0;        // wall seconds of earlier sessions of this run
   double peak_strain = -1.0;       // fracture: strain at the windowed shear force's peak, -1 until known
   double fractured_strain = -1.0;  // fracture: strain at which the drop criterion first held, -1 if never
+  double saturated_strain = -1.0;  // fracture: strain at which the crack powders first saturated, -1 if never
   std::vector<StageRecord> done;
 };
 
@@ -80,7 +81,7 @@ class Stage {
   // ... and every this many steps of the stage (0: never), rows of fracture_progress.csv.
   virtual std::int64_t analyze_every(const StageContext&, const StageConfig&) const { return 0; }
   virtual void save(BinaryWriter&) const {}
-  virtual void load(BinaryReader&) {}
+  virtual void load(BinaryReader&, std::uint32_t /*checkpoint format version*/) {}
 };
 
 // The registry (stage_registry.cpp): a new stage for each type name.

@@ -99,6 +99,10 @@ void validate_case(const ParamSet& ps) {
     if (st.type == "compress" && !grid)
       throw ConfigError("stage 'compress' needs the paper's grid sample: set sample.nx and sample.ny");
     if (st.type == "relax" || st.type == "fracture") has_layers = true;
+    if (st.type == "fracture" && st.real("saturation_strain") < st.real("saturation_every"))
+      throw ConfigError(fmt::format("stage.fracture.saturation_strain = {:g} is shorter than stage.fracture.saturation_every "
+                                    "= {:g}: the crack powders must be counted at least twice over the window",
+                                    st.real("saturation_strain"), st.real("saturation_every")));
   }
   if (has_layers) {
     if (!grid) throw ConfigError("stages 'relax' and 'fracture' need the grid sample (sample.nx, sample.ny)");

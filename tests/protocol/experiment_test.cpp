@@ -18,10 +18,12 @@
 #include <sstream>
 #include <thread>
 
+#include "core/stop_request.hpp"
 #include "io/config.hpp"
 #include "support/shell.hpp"
 #include "io/log.hpp"
 #include "protocol/experiment.hpp"
+#include "protocol/validate.hpp"
 
 namespace fs = std::filesystem;
 using namespace crumble;
@@ -227,6 +229,115 @@ TEST(Experiment, FractureEndStrainRunsOnAndRecordsTheDrop) {
   const auto t = read_csv(b.dir / "fracture_progress.csv");
   for (const auto& row : t.rows)
     EXPECT_EQ(row[t.col("fractured")], std::stod(row[t.col("strain")]) >= fa ? "1" : "0") << row[t.col("strain")];
+}
+
+// Reading 6 (docs/fidelity.md): the saturation end stops at the first count of the kept
+// crack powders that grew by at most saturation_growth of itself over saturation_strain,
+// the rule tools/readings_report.py applies to the progress rows of a run that ran on.
+TEST(Experiment, FractureSaturationEndIsTheFirstSaturatedProgressRow) {
+  const std::vector<std::string> common = {"analysis.progress_strain=0.005", "stage.fracture.saturation_every=0.005",
+                                           "stage.fracture.saturation_strain=0.015",
+                                           "stage.fracture.saturation_growth=0.05", "stage.fracture.max_strain=0.1"};
+  auto with = [&](const std::string& end) {
+    auto s = common;
+    s.push_back("stage.fracture.end=\"" + end + "\"");
+    return s;
+  };
+  const auto all = run_in_process("sat_strain", small_case, with("strain"));
+  const auto t = read_csv(all.dir / "fracture_progress.csv");
+  const auto cs = t.col("strain"), ck = t.col("crack_powders");
+  // The rule on the rows (every 0.005 of strain: the row three back is 0.015 earlier).
+  std::size_t first = 0;
+  for (std::size_t k = 3; k < t.rows.size() && !first; ++k) {
+    const double c = std::stod(t.rows[k][ck]), before = std::stod(t.rows[k - 3][ck]);
+    if (c > 0 && c - before <= 0.05 * c) first = k;
+  }
+  ASSERT_GT(first, 3u) << "no saturation inside the run: the test needs a case that saturates";
+  const double at = std::stod(t.rows[first][cs]);
+  ASSERT_LT(at, 0.095);
+  const auto number = crumble::test::json_number;
+  const auto sa = slurp(all.dir / "summary.json");
+  EXPECT_NEAR(number(sa, "saturated_at_strain"), at, 1e-9);
+  EXPECT_NE(slurp(all.dir / "log.txt").find("stage fracture ended: strain limit 0.1 reached"), std::string::npos);
+
+  // end = "saturation": the same steps up to there, stopped at that row.
+  const auto sat = run_in_process("sat_end", small_case, with("saturation"));
+  const auto ss = slurp(sat.dir / "summary.json");
+  EXPECT_NEAR(number(ss, "saturated_at_strain"), at, 1e-9);
+  EXPECT_EQ(number(ss, "crack_powders"), std::stod(t.rows[first][ck]));
+  const auto ts = read_csv(sat.dir / "fracture_progress.csv");
+  EXPECT_EQ(ts.rows.size(), first + 1);  // no extra row: the stage ended on one
+  EXPECT_NE(slurp(sat.dir / "log.txt").find("stage fracture ended: saturated"), std::string::npos);
+
+  // end = "drop_or_saturation": whichever comes first; here the drop never holds.
+  EXPECT_NE(sa.find("\"fractured_at_strain\": null"), std::string::npos);
+  const auto either = run_in_process("sat_either", small_case, with("drop_or_saturation"));
+  EXPECT_EQ(number(slurp(either.dir / "summary.json"), "steps"), number(ss, "steps"));
+}
+
+// The saturation counts are part of the checkpoint: stopped between the count the rule
+// compares with and the count that saturates, the resumed run ends where the whole one did.
+TEST(Experiment, SaturationCountsSurviveAStopAndResume) {
+  const std::vector<std::string> sets = {"analysis.progress_strain=0.005", "stage.fracture.saturation_every=0.005",
+                                         "stage.fracture.saturation_strain=0.015",
+                                         "stage.fracture.saturation_growth=0.05", "stage.fracture.max_strain=0.1",
+                                         "stage.fracture.end=\"saturation\""};
+  const auto whole = run_in_process("sat_whole", small_case, sets);
+  const auto number = crumble::test::json_number;
+  const auto sw = slurp(whole.dir / "summary.json");
+  const auto steps = static_cast<std::int64_t>(number(sw, "steps"));
+  const double at = number(sw, "saturated_at_strain");
+  ASSERT_GT(at, 0.03);  // the window (0.015) lies inside the stage, not at its start
+  // Stop 0.01 of strain before the saturating count: past the count 0.015 before it.
+  const auto t = read_csv(whole.dir / "fracture_progress.csv");
+  const auto cstep = t.col("step");
+  const std::int64_t per = std::stoll(t.rows[2][cstep]) - std::stoll(t.rows[1][cstep]);  // steps per 0.005
+  const std::int64_t stop = steps - 2 * per + 7;
+  const struct { ParamSet ps; fs::path dir; } cut{whole.ps, scratch("sat_cut")};
+  {
+    Log log((cut.dir / "log.txt").string(), true);
+    Experiment x(cut.ps, cut.dir.string(), log);
+    ASSERT_EQ(x.run(stop), 0);
+    request_stop(SIGTERM);
+    EXPECT_EQ(x.run(), 128 + SIGTERM);
+    clear_stop();
+  }
+  {
+    Log log((cut.dir / "log.txt").string(), true);
+    auto y = Experiment::resume(cut.ps, cut.dir.string(), log);
+    ASSERT_EQ(y.run(), 0);
+  }
+  const auto sc = slurp(cut.dir / "summary.json");
+  EXPECT_EQ(number(sc, "steps"), number(sw, "steps"));
+  EXPECT_EQ(number(sc, "saturated_at_strain"), at);
+  EXPECT_EQ(number(sc, "crack_powders"), number(sw, "crack_powders"));
+}
+
+// ... and with a drop that comes first, "drop_or_saturation" stops at the drop.
+TEST(Experiment, FractureDropOrSaturationStopsAtTheEarlierOfTheTwo) {
+  const std::vector<std::string> drop = {"stage.fracture.drop_fraction=0.99", "stage.fracture.hold_strain=0.001",
+                                         "stage.fracture.window=200", "stage.fracture.end=\"drop_or_saturation\""};
+  const auto a = run_in_process("either_drop", small_case, drop);
+  const auto s = slurp(a.dir / "summary.json");
+  const double fa = crumble::test::json_number(s, "fractured_at_strain");
+  EXPECT_GT(fa, 0.0);
+  EXPECT_LT(fa, 0.05);
+  EXPECT_NE(slurp(a.dir / "log.txt").find("stage fracture ended: fractured"), std::string::npos);
+}
+
+// A saturation window shorter than the counting interval is refused, naming both keys.
+TEST(Experiment, SaturationWindowShorterThanItsIntervalIsAConfigError) {
+  ParamSet ps = parse_config(small_case, "case.toml", ".");
+  apply_override(ps, "stage.fracture.saturation_every=0.02");
+  apply_override(ps, "stage.fracture.saturation_strain=0.01");
+  try {
+    validate_case(ps);
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("stage.fracture.saturation_strain = 0.01"), std::string::npos) << m;
+    EXPECT_NE(m.find("stage.fracture.saturation_every"), std::string::npos) << m;
+  }
 }
 
 TEST(Experiment, KilledAndResumedEqualsUninterrupted) {

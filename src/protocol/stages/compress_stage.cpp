@@ -184,7 +184,7 @@ void CompressStage::save(BinaryWriter& w) const {
   w.put(wall_speed_);
 }
 
-void CompressStage::load(BinaryReader& r) {
+void CompressStage::load(BinaryReader& r, std::uint32_t) {
   affine_ = r.get<bool>();
   rate_ = r.get<double>();
   for (auto* v : {&mx_, &my_, &sx_, &sy_}) r.get_vec(*v);

@@ -24,7 +24,7 @@ class CompressStage : public Stage {
   void end(StageContext& x, const StageConfig& sc) override;
   std::string progress(const StageContext& x) const override;
   void save(BinaryWriter& w) const override;
-  void load(BinaryReader& r) override;
+  void load(BinaryReader& r, std::uint32_t version) override;
 
  private:
   bool motion_sample(StageContext& x, const StageConfig& sc, std::string& reason);
@@ -66,12 +66,16 @@ class FractureStage : public Stage {
   bool analyze_at_end() const override { return true; }
   std::int64_t analyze_every(const StageContext& x, const StageConfig& sc) const override;
   void save(BinaryWriter& w) const override;
-  void load(BinaryReader& r) override;
+  void load(BinaryReader& r, std::uint32_t version) override;
 
  private:
   double peak_ = 0.0, win_sum_ = 0.0;  // peak of the windowed shear force; running window sum [N]
   std::int64_t win_n_ = 0;
   double below_since_ = -1.0;          // strain at which the shear force fell below the drop level
+  // (stage step, kept crack powders) every saturation_every of strain; the growth at saturation.
+  std::vector<std::pair<std::int64_t, double>> counts_;
+  double saturated_growth_ = 0.0;
+  void count_cracks(StageContext& x, const StageConfig& sc);
 };
 
 }  // namespace crumble
