@@ -59,22 +59,44 @@ void Engine::rebuild() {
 void Engine::wall_forces() {
   if (walls.empty()) return;
   const std::size_t n = p.size();
-  for (auto& w : walls) {
+  // Between list rebuilds a powder moves at most skin/2 from its rebuild position, so
+  // only powders whose gap to the wall was below the skin there can touch it while the
+  // wall itself has moved less than skin/2 since they were picked. (The reference
+  // kernel keeps no rebuild positions: every free powder is a candidate, every step.)
+  const bool fast = set.kernel == KernelKind::Fast && y0_.size() == n;
+  const bool fresh_list = wall_reach_rebuild_ != rebuilds || wall_reach_.size() != walls.size();
+  wall_reach_.resize(walls.size());
+  for (std::size_t k = 0; k < walls.size(); ++k) {
+    auto& w = walls[k];
+    auto& r = wall_reach_[k];
+    if (!fast || fresh_list || r.top != w.top || std::abs(w.y - r.y) > 0.5 * set.skin) {
+      r.near.clear();
+      r.y = w.y;
+      r.top = w.top;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (p.group_of(i) != Group::Free) continue;
+        const double y = fast ? y0_[i] : p.y[i];
+        const double gap = w.top ? w.y - (y + p.radius[i]) : (y - p.radius[i]) - w.y;
+        if (!fast || gap < set.skin) r.near.push_back(static_cast<std::uint32_t>(i));
+      }
+    }
     const double sign = w.top ? 1.0 : -1.0;  // wall normal into the wall
-    const auto tot = deterministic_sum<2>(n, [&](std::size_t i, std::array<double, 2>& acc) {
-      if (p.group_of(i) != Group::Free) return;
+    double force = 0.0;
+    std::uint32_t contacts = 0;
+    for (const std::uint32_t i : r.near) {  // index order: the same sum on any thread count
       const double d = w.top ? p.y[i] + p.radius[i] - w.y : w.y - (p.y[i] - p.radius[i]);
-      if (d <= 0.0) return;
+      if (d <= 0.0) continue;
       const double kH = Hertz::k_H_wall(cp.hertz, p.radius[i]);
       const double ddot = sign * (p.vy[i] - w.vy);
       const double f = NormalDamping::f_in(Hertz::elastic(kH, d, std::sqrt(d)), cp.eta_n, ddot);
       p.fy[i] -= sign * f;
-      acc[0] += f;
-      acc[1] += 1.0;
-    });
-    w.contact_force = tot[0];
-    w.contacts = static_cast<std::uint32_t>(tot[1]);
+      force += f;
+      ++contacts;
+    }
+    w.contact_force = force;
+    w.contacts = contacts;
   }
+  wall_reach_rebuild_ = rebuilds;
 }
 
 void Engine::compute_forces(bool advance, bool packed_fresh) {

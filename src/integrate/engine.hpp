@@ -109,6 +109,15 @@ class Engine {
   ContactList cl_;
   ReferenceKernel ref_;
   std::vector<double> x0_, y0_;  // positions at the last rebuild
+  // Per wall: the free powders that can reach it before the next list rebuild (gap at the
+  // rebuild positions below the skin), the wall's y and side when they were picked.
+  struct WallReach {
+    std::vector<std::uint32_t> near;
+    double y = 0.0;
+    bool top = false;
+  };
+  std::vector<WallReach> wall_reach_;
+  std::int64_t wall_reach_rebuild_ = -1;  // rebuild count the lists belong to
   double max_radius_ = 0.0;
 };
 

@@ -76,6 +76,7 @@ void put_state(BinaryWriter& w, const ExperimentState& s) {
   w.put(s.peak_strain);
   w.put(s.fractured_strain);
   w.put(s.saturated_strain);
+  w.put(s.rebuilds_before);
   w.put<std::uint64_t>(s.done.size());
   for (const auto& r : s.done) {
     w.put_str(r.type);
@@ -83,6 +84,7 @@ void put_state(BinaryWriter& w, const ExperimentState& s) {
     w.put(r.sim_time);
     w.put(r.wall_seconds);
     w.put_str(r.end_reason);
+    w.put(r.rebuilds);
   }
 }
 
@@ -104,7 +106,10 @@ void get_state(BinaryReader& r, ExperimentState& s, std::uint32_t version) {
     s.peak_strain = r.get<double>();
     s.fractured_strain = r.get<double>();
   }
-  if (version >= 4) s.saturated_strain = r.get<double>();
+  if (version >= 4) {
+    s.saturated_strain = r.get<double>();
+    s.rebuilds_before = r.get<std::int64_t>();
+  }
   const auto n = r.get<std::uint64_t>();
   if (n > 1024) throw std::runtime_error(fmt::format("inconsistent content: {} stage records", n));
   s.done.resize(n);
@@ -114,6 +119,7 @@ void get_state(BinaryReader& r, ExperimentState& s, std::uint32_t version) {
     d.sim_time = r.get<double>();
     d.wall_seconds = r.get<double>();
     d.end_reason = r.get_str();
+    if (version >= 4) d.rebuilds = r.get<std::int64_t>();
   }
 }
 }  // namespace
@@ -227,6 +233,7 @@ void Experiment::begin_stage(const StageConfig& sc) {
   st_.stage_step = 0;
   st_.stage_total = 0;
   st_.stage_wall = 0.0;
+  st_.rebuilds_before = e_.rebuilds;
   e_.set_contact(stage_contact(sc));
   stage_ = make_stage(sc.type);
   auto x = context();
@@ -291,9 +298,10 @@ void Experiment::write_snapshot(const std::string& tag) {
 }
 
 void Experiment::end_stage(const StageConfig& sc, const std::string& reason) {
-  StageRecord r{sc.type, st_.stage_step, st_.stage_step * e_.set.dt, st_.stage_wall, reason};
-  log_.info("stage {} ended: {} after {} steps ({:.6g} s simulated, {:.1f} s wall)", r.type, reason, r.steps,
-            r.sim_time, r.wall_seconds);
+  StageRecord r{sc.type, st_.stage_step, st_.stage_step * e_.set.dt, st_.stage_wall, reason,
+                e_.rebuilds - st_.rebuilds_before};
+  log_.info("stage {} ended: {} after {} steps ({:.6g} s simulated, {:.1f} s wall, {} list rebuilds)", r.type, reason,
+            r.steps, r.sim_time, r.wall_seconds, r.rebuilds);
   st_.done.push_back(r);
   auto x = context();
   stage_->end(x, sc);
@@ -371,6 +379,7 @@ void Experiment::write_summary(double wall_total) {
                                     .integer("steps", r.steps)
                                     .num("sim_time", r.sim_time)
                                     .num("wall_seconds", r.wall_seconds)
+                                    .raw("rebuilds", r.rebuilds >= 0 ? std::to_string(r.rebuilds) : "null")
                                     .str("end", r.end_reason)
                                     .text();
   }

@@ -25,6 +25,7 @@ struct StageRecord {
   double sim_time = 0.0;
   double wall_seconds = 0.0;
   std::string end_reason;
+  std::int64_t rebuilds = -1;  // neighbour-list rebuilds in the stage (-1: not recorded, checkpoints before format 4)
 };
 
 // What the stages share and a resumed run needs besides the engine and the stage's own state.
@@ -44,6 +45,7 @@ struct ExperimentState {
   double wall_before = 0.0;        // wall seconds of earlier sessions of this run
   double peak_strain = -1.0;       // fracture: strain at the windowed shear force's peak, -1 until known
   double fractured_strain = -1.0;  // fracture: strain at which the drop criterion first held, -1 if never
+  std::int64_t rebuilds_before = 0;  // the engine's rebuild count when the current stage began
   double saturated_strain = -1.0;  // fracture: strain at which the crack powders first saturated, -1 if never
   std::vector<StageRecord> done;
 };

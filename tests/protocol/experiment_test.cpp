@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -229,6 +230,22 @@ TEST(Experiment, FractureEndStrainRunsOnAndRecordsTheDrop) {
   const auto t = read_csv(b.dir / "fracture_progress.csv");
   for (const auto& row : t.rows)
     EXPECT_EQ(row[t.col("fractured")], std::stod(row[t.col("strain")]) >= fa ? "1" : "0") << row[t.col("strain")];
+}
+
+// Each stage records its neighbour-list rebuilds (summary.json and the log): the loose
+// grid compacts (many), the shear stages start with the layers' rebuild (at least one).
+TEST(Experiment, StagesRecordTheirListRebuilds) {
+  const auto r = run_in_process("rebuilds", small_case);
+  const auto s = slurp(r.dir / "summary.json");
+  const std::regex stage("\"type\": \"(\\w+)\", \"steps\": (\\d+),[^}]*\"rebuilds\": (\\d+)");
+  int n = 0;
+  for (std::sregex_iterator it(s.begin(), s.end(), stage), end; it != end; ++it, ++n) {
+    const auto steps = std::stoll((*it)[2]), rebuilds = std::stoll((*it)[3]);
+    EXPECT_GE(rebuilds, (*it)[1] == "compress" ? 10 : 1) << (*it)[1];
+    EXPECT_LT(rebuilds, steps / 5) << (*it)[1];
+  }
+  EXPECT_EQ(n, 3) << s;
+  EXPECT_NE(slurp(r.dir / "log.txt").find(" list rebuilds)"), std::string::npos);
 }
 
 // Reading 6 (docs/fidelity.md): the saturation end stops at the first count of the kept
