@@ -56,7 +56,8 @@ void Engine::rebuild() {
   ++rebuilds;
 }
 
-void Engine::wall_forces() {
+void Engine::wall_forces(std::vector<WallHit>* hits) {
+  if (hits != nullptr) hits->clear();
   if (walls.empty()) return;
   const std::size_t n = p.size();
   // Between list rebuilds a powder moves at most skin/2 from its rebuild position, so
@@ -89,7 +90,8 @@ void Engine::wall_forces() {
       const double kH = Hertz::k_H_wall(cp.hertz, p.radius[i]);
       const double ddot = sign * (p.vy[i] - w.vy);
       const double f = NormalDamping::f_in(Hertz::elastic(kH, d, std::sqrt(d)), cp.eta_n, ddot);
-      p.fy[i] -= sign * f;
+      if (hits != nullptr) hits->push_back({i, -sign * f});
+      else p.fy[i] -= sign * f;
       force += f;
       ++contacts;
     }
@@ -106,7 +108,7 @@ void Engine::compute_forces(bool advance, bool packed_fresh) {
   } else {
     touching = ref_.compute(p, box, cp, dt);
   }
-  wall_forces();
+  wall_forces(nullptr);
   rigid_sums();
 }
 
@@ -429,12 +431,7 @@ void Engine::kick(double h) {
                     p.torque.data(), p.inv_mass.data(), p.inv_inertia.data(), nullptr, nullptr, nullptr,
                     p.vx.data(), p.vy.data(), p.omega.data(), nullptr, nullptr, nullptr};
   kick_all<false>(q, n);
-  for (auto& w : walls) {
-    if (!w.movable) continue;
-    const double outward = w.top ? 1.0 : -1.0;
-    w.vy += h * outward * (w.contact_force - w.pressure * box.lx()) / w.mass;
-    if (w.vmax > 0.0) w.vy = std::clamp(w.vy, -w.vmax, w.vmax);
-  }
+  kick_walls(h);
 }
 
 void Engine::drift() {
@@ -505,15 +502,44 @@ void Engine::step() {
   time += set.dt;
   ++step_count;
   if (rebuild_now) rebuild();
-  if (set.kernel == KernelKind::Fast && walls.empty() && !has_rigid) {
-    // Nothing couples the powders' second half kick to a global sum: do it in the force
-    // pass, powder by powder (the same arithmetic as compute_forces() + kick(h)).
-    const HalfKick hk{h, rigid.vx, 0.0};
-    touching = pair_forces_gather(p, box, cl_, cp, set.dt, true, &hk, true);
+  if (set.kernel == KernelKind::Fast) {
+    fused_forces_kick(h);
     return;
   }
   compute_forces(true, true);
   kick(h);
+}
+
+void Engine::fused_forces_kick(double h) {
+  // The free powders' second half kick in the force pass, powder by powder (kick(h)'s
+  // arithmetic). The wall forces are taken first, from the same half-step state as in
+  // compute_forces(), and added after the pass with their own half kick; the gray
+  // layer's velocity needs the sum of its forces, so its powders get it afterwards.
+  wall_forces(&wall_hits_);
+  const bool free_y = has_rigid && rigid.free_y;
+  const HalfKick hk{h, rigid.vx, 0.0};
+  touching = pair_forces_gather(p, box, cl_, cp, set.dt, true, &hk, true);
+  for (const auto& [i, f] : wall_hits_) {
+    p.fy[i] += f;
+    p.vy[i] += h * f * p.inv_mass[i];
+  }
+  rigid_sums();
+  if (free_y) {
+    rigid.vy += h * (rigid.fy - rigid.pressure * box.lx()) / rigid.mass;
+    const std::size_t n = p.size();
+    for (std::size_t i = 0; i < n; ++i)
+      if (p.group_of(i) == Group::Rigid) p.vy[i] = rigid.vy;
+  }
+  kick_walls(h);
+}
+
+void Engine::kick_walls(double h) {
+  for (auto& w : walls) {
+    if (!w.movable) continue;
+    const double outward = w.top ? 1.0 : -1.0;
+    w.vy += h * outward * (w.contact_force - w.pressure * box.lx()) / w.mass;
+    if (w.vmax > 0.0) w.vy = std::clamp(w.vy, -w.vmax, w.vmax);
+  }
 }
 
 double Engine::kinetic_energy() const {

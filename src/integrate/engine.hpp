@@ -97,7 +97,16 @@ class Engine {
   void compute_forces(bool advance, bool packed_fresh);
   void rigid_sums();
   void sum_rigid_mass();  // rigid.mass and has_rigid from the groups
-  void wall_forces();
+  // A wall's force on powder i (y component), when collected instead of added to fy.
+  struct WallHit {
+    std::uint32_t i;
+    double fy;
+  };
+  // Forces of the walls on the powders near them: added to fy, or collected in *hits.
+  void wall_forces(std::vector<WallHit>* hits);
+  void kick_walls(double h);  // movable walls: v += h (contact force - pressure) / mass, speed limit
+  // The force pass with the second half kick inside it (fast kernel), walls and gray layer too.
+  void fused_forces_kick(double h);
   void kick(double h);  // v += h F/m (free), rigid body vy += h F/M
   void drift();         // x += dt v
   // kick(h) then drift() in one pass over the powders; also writes cl_.packed, and
@@ -117,6 +126,7 @@ class Engine {
     bool top = false;
   };
   std::vector<WallReach> wall_reach_;
+  std::vector<WallHit> wall_hits_;
   std::int64_t wall_reach_rebuild_ = -1;  // rebuild count the lists belong to
   double max_radius_ = 0.0;
 };

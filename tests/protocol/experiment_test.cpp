@@ -254,7 +254,8 @@ TEST(Experiment, StagesRecordTheirListRebuilds) {
 TEST(Experiment, FractureSaturationEndIsTheFirstSaturatedProgressRow) {
   const std::vector<std::string> common = {"analysis.progress_strain=0.005", "stage.fracture.saturation_every=0.005",
                                            "stage.fracture.saturation_strain=0.015",
-                                           "stage.fracture.saturation_growth=0.05", "stage.fracture.max_strain=0.1"};
+                                           "stage.fracture.saturation_growth=0.05", "stage.fracture.max_strain=0.1",
+                                           "stage.fracture.hold_strain=10"};  // the drop can never hold
   auto with = [&](const std::string& end) {
     auto s = common;
     s.push_back("stage.fracture.end=\"" + end + "\"");
@@ -286,7 +287,7 @@ TEST(Experiment, FractureSaturationEndIsTheFirstSaturatedProgressRow) {
   EXPECT_EQ(ts.rows.size(), first + 1);  // no extra row: the stage ended on one
   EXPECT_NE(slurp(sat.dir / "log.txt").find("stage fracture ended: saturated"), std::string::npos);
 
-  // end = "drop_or_saturation": whichever comes first; here the drop never holds.
+  // end = "drop_or_saturation": whichever comes first; here the drop cannot hold.
   EXPECT_NE(sa.find("\"fractured_at_strain\": null"), std::string::npos);
   const auto either = run_in_process("sat_either", small_case, with("drop_or_saturation"));
   EXPECT_EQ(number(slurp(either.dir / "summary.json"), "steps"), number(ss, "steps"));
