@@ -112,15 +112,27 @@ void Engine::compute_forces(bool advance, bool packed_fresh) {
   rigid_sums();
 }
 
+const std::vector<std::uint32_t>& Engine::rigid_powders() {
+  // Every change of order or groups goes through rebuild(), which counts.
+  if (rigid_list_rebuild_ != rebuilds || rigid_list_size_ != p.size()) {
+    rigid_list_.clear();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.group_of(i) == Group::Rigid) rigid_list_.push_back(static_cast<std::uint32_t>(i));
+    rigid_list_rebuild_ = rebuilds;
+    rigid_list_size_ = p.size();
+  }
+  return rigid_list_;
+}
+
 void Engine::rigid_sums() {
   if (!has_rigid) return;
-  const auto f = deterministic_sum<2>(p.size(), [&](std::size_t i, std::array<double, 2>& acc) {
-    if (p.group_of(i) != Group::Rigid) return;
-    acc[0] += p.fx[i];
-    acc[1] += p.fy[i];
-  });
-  rigid.fx = f[0];
-  rigid.fy = f[1];
+  double fx = 0.0, fy = 0.0;
+  for (const std::uint32_t i : rigid_powders()) {  // index order: the same sum on any thread count
+    fx += p.fx[i];
+    fy += p.fy[i];
+  }
+  rigid.fx = fx;
+  rigid.fy = fy;
 }
 
 void Engine::set_contact(const ContactParams& c) {
@@ -526,9 +538,7 @@ void Engine::fused_forces_kick(double h) {
   rigid_sums();
   if (free_y) {
     rigid.vy += h * (rigid.fy - rigid.pressure * box.lx()) / rigid.mass;
-    const std::size_t n = p.size();
-    for (std::size_t i = 0; i < n; ++i)
-      if (p.group_of(i) == Group::Rigid) p.vy[i] = rigid.vy;
+    for (const std::uint32_t i : rigid_powders()) p.vy[i] = rigid.vy;
   }
   kick_walls(h);
 }
