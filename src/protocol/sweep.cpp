@@ -189,7 +189,8 @@ void write_sweep_tables(const SweepPlan& plan) {
                                          "crack_powders",      "crack_clusters",        "broken_contacts",
                                          "fragments",          "fragments_min_cluster", "largest_fragment_fraction",
                                          "second_fragment_fraction", "peak_shear_strain", "fractured_at_strain",
-                                         "saturated_at_strain",                                         "crack_bottom_fraction", "crack_top_fraction", "wall_seconds"};
+                                         "saturated_at_strain", "crack_bottom_fraction", "crack_top_fraction",
+                                         "wall_seconds"};
   std::ofstream csv(fs::path(plan.out) / "sweep.csv");
   csv << "chi,delta,seed,run_dir,status";
   for (const auto& k : keys) csv << "," << k;

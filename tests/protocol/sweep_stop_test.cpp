@@ -162,9 +162,10 @@ TEST(SweepStop, UnderMpirunToo) {
     mpirun.insert(mpirun.end(), {exe, "sweep", sweep, "--out", cut.string(), "--no-figures"});
     const int st = stop_when_running(spawn(mpirun, d / "console.txt"), cut, std::chrono::milliseconds(0));
     console = slurp(d / "console.txt");
+    stopped = check_runs_after_stop(cut);
+    if (stopped == 0) continue;  // the signal came too late to show anything: try again
     EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) != 0) << console;  // mpirun reports the stop as a failure
     EXPECT_NE(console.find("interrupted by SIGTERM"), std::string::npos) << console;
-    stopped = check_runs_after_stop(cut);
   }
   EXPECT_GE(stopped, 1) << "in three attempts the signal never reached a running run:\n" << console;
   const auto again = crumble::test::shell(crumble::test::mpirun_command() + exe + " sweep " + sweep +
