@@ -37,9 +37,10 @@ def read_design(design_dir):
             continue
         name = os.path.splitext(os.path.basename(path))[0]
         text = open(path).read()
-        m = re.search(r"#\s+((?:[A-G][+-]\s*){6,7})", text)  # 7 factors, or 6 in the mu = 0.1 round
+        # the signs in a comment line: 7 factors, or 6 in the mu = 0.1 round
+        m = re.search(r"^#.*?(?<![A-Za-z])((?:[A-G][+-](?:\s+|$)){6,7})", text, re.M)
         signs[name] = {t[0]: (1 if t[1] == "+" else -1) for t in m.group(1).split()} if m else {}
-        sets[name] = re.findall(r'^"([^"]+)"\s*=\s*(.+)$', text, re.M)
+        sets[name] = re.findall(r'^"([^"]+)"\s*=\s*(.+?)\s*(?:#.*)?$', text, re.M)
     return signs, sets
 
 

@@ -1,0 +1,58 @@
+#!/usr/bin/python3
+"""The paper's claims scored for a few sets of runs side by side (one reading against
+another at the same point), with the same scores as tools/screening_report.py.
+
+Usage: /usr/bin/python3 tools/compare_report.py NAME=DIR [NAME=DIR ...] [--out FILE]
+
+Each DIR holds runs named chiC_deltaD_seedS/ (a sweep's output directory); only the
+screening's points chi in {1, 3, 5} x Delta in {0, 1, 3} are read, so a full sweep can
+stand beside a 27-run comparison point.
+"""
+import argparse
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from screening_report import CLAIMS, ms, read_runs, scores, vals  # noqa: E402
+
+POINTS = [(c, d) for c in (1.0, 3.0, 5.0) for d in (0.0, 1.0, 3.0)]
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("sets", nargs="+", metavar="NAME=DIR")
+    ap.add_argument("--out", default="-")
+    a = ap.parse_args(argv)
+    data = {}
+    for s in a.sets:
+        name, sep, path = s.partition("=")
+        if not sep or not os.path.isdir(path):
+            sys.exit(f"{s}: expected NAME=DIR with an existing DIR")
+        runs = {k: v for k, v in read_runs(path).items() if k in POINTS}
+        if not runs:
+            sys.exit(f"{path}: no runs at chi 1, 3, 5 x Delta 0, 1, 3")
+        data[name] = runs
+    L = ["| set | seeds | " + " | ".join(c for c, _ in CLAIMS) + " |", "| --- | --- | " + " | ".join("---" for _ in CLAIMS) + " |"]
+    for name, runs in data.items():
+        sc = scores(runs, sorted({c for c, _ in runs}))
+        seeds = sorted({len(v) for v in runs.values()})
+        L.append(f"| {name} | {seeds} | " + " | ".join(ms(sc[c]) for c, _ in CLAIMS) + " |")
+    L += ["", "Claims: " + "; ".join(f"**{c}** {t}" for c, t in CLAIMS), "",
+          "| chi | Delta | " + " | ".join(f"{n}: D_f / S_f / six / cracks" for n in data) + " |",
+          "| --- | --- | " + " | ".join("---" for _ in data) + " |"]
+    for c, d in POINTS:
+        cells = []
+        for runs in data.values():
+            cells.append(" / ".join(ms(vals(runs, c, d, k)) for k in
+                                    ("fractal_dimension", "free_area_fraction", "six_contact_fraction", "crack_powders")))
+        L.append(f"| {c:g} | {d:g} | " + " | ".join(cells) + " |")
+    text = "\n".join(L) + "\n"
+    if a.out == "-":
+        sys.stdout.write(text)
+    else:
+        with open(a.out, "w") as f:
+            f.write(text)
+
+
+if __name__ == "__main__":
+    main()
