@@ -13,7 +13,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from screening_report import CLAIMS, ms, read_runs, scores, vals  # noqa: E402
+from screening_report import CLAIMS, ms, named_dirs, read_runs, scores, vals, write_text  # noqa: E402
 
 POINTS = [(c, d) for c in (1.0, 3.0, 5.0) for d in (0.0, 1.0, 3.0)]
 
@@ -24,10 +24,7 @@ def main(argv=None):
     ap.add_argument("--out", default="-")
     a = ap.parse_args(argv)
     data = {}
-    for s in a.sets:
-        name, sep, path = s.partition("=")
-        if not sep or not os.path.isdir(path):
-            sys.exit(f"{s}: expected NAME=DIR with an existing DIR")
+    for name, path in named_dirs(ap, a.sets, "NAME"):
         runs = {k: v for k, v in read_runs(path).items() if k in POINTS}
         if not runs:
             sys.exit(f"{path}: no runs at chi 1, 3, 5 x Delta 0, 1, 3")
@@ -47,11 +44,7 @@ def main(argv=None):
                                     ("fractal_dimension", "free_area_fraction", "six_contact_fraction", "crack_powders")))
         L.append(f"| {c:g} | {d:g} | " + " | ".join(cells) + " |")
     text = "\n".join(L) + "\n"
-    if a.out == "-":
-        sys.stdout.write(text)
-    else:
-        with open(a.out, "w") as f:
-            f.write(text)
+    write_text(text, a.out)
 
 
 if __name__ == "__main__":

@@ -18,6 +18,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from readings_report import read_point  # noqa: E402
+from screening_report import named_dirs, write_text  # noqa: E402
 
 READINGS = [("free_area_fraction", "S_f", "{:.4f}"), ("six_contact_fraction", "six-contact", "{:.3f}"),
             ("fractal_dimension", "D_f (drop)", "{:.3f}"), ("crack_powders", "crack powders (drop)", "{:.0f}"),
@@ -38,10 +39,7 @@ def main(argv=None):
     ap.add_argument("--out", help="write the Markdown table here (default: stdout)")
     a = ap.parse_args(argv)
     data = {}
-    for s in a.sets:
-        k, _, d = s.partition("=")
-        if not d or not os.path.isdir(d):
-            ap.error(f"{s}: needs SAFETY=DIR with an existing DIR")
+    for k, d in named_dirs(ap, a.sets, "SAFETY"):
         by_end, _, _ = read_point(d)
         data[k] = by_end["drop"]
     if a.ref not in data:
@@ -68,11 +66,7 @@ def main(argv=None):
     out.append("Largest shift of a mean from the reference's, in pooled seed sd, over the points: " +
                ", ".join(f"{n} {w:.2f}" for n, w in worst.items()))
     text = "\n".join(out) + "\n"
-    if a.out:
-        with open(a.out, "w") as f:
-            f.write(text)
-    else:
-        sys.stdout.write(text)
+    write_text(text, a.out)
     return 0
 
 

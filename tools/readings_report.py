@@ -28,7 +28,7 @@ import statistics
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from screening_report import CLAIMS, ms, scores, vals as point_vals  # noqa: E402
+from screening_report import CLAIMS, ms, scores, vals as point_vals, write_text  # noqa: E402
 
 ENDS = ["drop", "sat", "either", "0.05", "0.1", "0.2", "0.3"]
 SAT_WINDOW, SAT_GROWTH = 0.04, 0.02
@@ -209,11 +209,7 @@ def main(argv=None):
         L.append(f"| {key[0]:g} | {key[1]:g} | " + " | ".join(cells) + " |")
     L += ["", "Claims: " + "; ".join(f"**{c}** {t}" for c, t in CLAIMS) + "."]
     text = "\n".join(L) + "\n"
-    if a.out == "-":
-        sys.stdout.write(text)
-    else:
-        with open(a.out, "w") as f:
-            f.write(text)
+    write_text(text, a.out)
     return 0
 
 

@@ -44,6 +44,26 @@ def read_design(design_dir):
     return signs, sets
 
 
+def named_dirs(ap, items, what):
+    """[(NAME, DIR)] from NAME=DIR arguments; an argparse error names a bad one."""
+    out = []
+    for s in items:
+        name, sep, path = s.partition("=")
+        if not sep or not path or not os.path.isdir(path):
+            ap.error(f"{s}: needs {what}=DIR with an existing DIR")
+        out.append((name, path))
+    return out
+
+
+def write_text(text, out):
+    """The report to the file `out`, or to stdout for "-" or None."""
+    if out in (None, "-"):
+        sys.stdout.write(text)
+    else:
+        with open(out, "w") as f:
+            f.write(text)
+
+
 def read_runs(cfg_dir):
     """{(chi, delta): [summary dicts over seeds]}."""
     out = {}
@@ -161,11 +181,7 @@ def main(argv=None):
     lines.append("")
     lines.append("Claims: " + "; ".join(f"**{c}** {t}" for c, t in CLAIMS) + ".")
     text = "\n".join(lines) + "\n"
-    if a.out == "-":
-        sys.stdout.write(text)
-    else:
-        with open(a.out, "w") as f:
-            f.write(text)
+    write_text(text, a.out)
     return 0
 
 

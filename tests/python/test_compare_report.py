@@ -41,7 +41,7 @@ def test_two_sets_side_by_side(tmp_path):
 
 def test_bad_argument_is_an_error(tmp_path):
     r = subprocess.run([sys.executable, SCRIPT, f"x={tmp_path / 'missing'}"], capture_output=True, text=True)
-    assert r.returncode != 0 and "expected NAME=DIR" in r.stderr
+    assert r.returncode != 0 and "needs NAME=DIR" in r.stderr
     os.makedirs(tmp_path / "empty")
     r = subprocess.run([sys.executable, SCRIPT, f"x={tmp_path / 'empty'}"], capture_output=True, text=True)
     assert r.returncode != 0 and "no runs" in r.stderr
