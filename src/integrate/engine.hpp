@@ -126,13 +126,13 @@ class Engine {
     bool top = false;
   };
   std::vector<WallReach> wall_reach_;
+  std::int64_t wall_reach_rebuild_ = -1;  // rebuild count the lists belong to
   std::vector<WallHit> wall_hits_;
   // The gray layer's powders in index order, for the rebuild count they belong to.
   const std::vector<std::uint32_t>& rigid_powders();
   std::vector<std::uint32_t> rigid_list_;
   std::int64_t rigid_list_rebuild_ = -1;
   std::size_t rigid_list_size_ = 0;
-  std::int64_t wall_reach_rebuild_ = -1;  // rebuild count the lists belong to
   double max_radius_ = 0.0;
 };
 

@@ -109,6 +109,8 @@ void get_state(BinaryReader& r, ExperimentState& s, std::uint32_t version) {
   if (version >= 4) {
     s.saturated_strain = r.get<double>();
     s.rebuilds_before = r.get<std::int64_t>();
+  } else {
+    s.rebuilds_before = -1;  // unknown: the resumed stage records no rebuild count
   }
   const auto n = r.get<std::uint64_t>();
   if (n > 1024) throw std::runtime_error(fmt::format("inconsistent content: {} stage records", n));
@@ -299,9 +301,10 @@ void Experiment::write_snapshot(const std::string& tag) {
 
 void Experiment::end_stage(const StageConfig& sc, const std::string& reason) {
   StageRecord r{sc.type, st_.stage_step, st_.stage_step * e_.set.dt, st_.stage_wall, reason,
-                e_.rebuilds - st_.rebuilds_before};
-  log_.info("stage {} ended: {} after {} steps ({:.6g} s simulated, {:.1f} s wall, {} list rebuilds)", r.type, reason,
-            r.steps, r.sim_time, r.wall_seconds, r.rebuilds);
+                st_.rebuilds_before >= 0 ? e_.rebuilds - st_.rebuilds_before : -1};
+  log_.info("stage {} ended: {} after {} steps ({:.6g} s simulated, {:.1f} s wall, {})", r.type, reason, r.steps,
+            r.sim_time, r.wall_seconds,
+            r.rebuilds >= 0 ? fmt::format("{} list rebuilds", r.rebuilds) : "list rebuilds not recorded");
   st_.done.push_back(r);
   auto x = context();
   stage_->end(x, sc);

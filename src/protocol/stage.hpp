@@ -45,7 +45,7 @@ struct ExperimentState {
   double wall_before = 0.0;        // wall seconds of earlier sessions of this run
   double peak_strain = -1.0;       // fracture: strain at the windowed shear force's peak, -1 until known
   double fractured_strain = -1.0;  // fracture: strain at which the drop criterion first held, -1 if never
-  std::int64_t rebuilds_before = 0;  // the engine's rebuild count when the current stage began
+  std::int64_t rebuilds_before = 0;  // the engine's rebuild count when the current stage began (-1: unknown)
   double saturated_strain = -1.0;  // fracture: strain at which the crack powders first saturated, -1 if never
   std::vector<StageRecord> done;
 };

@@ -320,6 +320,13 @@ TEST(Reliability, FormatTwoCheckpointsStillLoadAndResumeToTheOldResult) {
   const auto now = slurp(dir / "summary.json");
   EXPECT_EQ(number(now, "steps"), number(old, "steps"));
   EXPECT_EQ(number(now, "crack_powders"), number(old, "crack_powders"));
+  // A format-2 checkpoint holds no rebuild counts: its stages, also the fracture resumed
+  // from it, say so instead of counting from a start they do not know.
+  const auto fracture = now.find("\"type\": \"fracture\"");
+  ASSERT_NE(fracture, std::string::npos) << now;
+  const auto rebuilds = now.find("\"rebuilds\": ", fracture);
+  ASSERT_NE(rebuilds, std::string::npos) << now;
+  EXPECT_EQ(now.substr(rebuilds + 12, 4), "null") << now;
   std::string dump;
   for (const auto& e : fs::directory_iterator(dir / "snapshots"))
     if (e.path().filename().string().rfind("end_fracture", 0) == 0 && e.path().extension() == ".dump")
