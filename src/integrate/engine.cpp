@@ -169,8 +169,10 @@ void Engine::sum_rigid_mass() {
 void Engine::refresh_groups() {
   sum_rigid_mass();
   rebuild();
-  // Pairs inside a group were dropped; their forces cancel within the group.
-  rigid_sums();
+  // Pairs inside a group were dropped and the list's touching flags start anew: one
+  // pass without advancing the history makes flags, count, forces and the gray sums
+  // those of the new groups (a checkpoint or touching_pairs() right after reads them).
+  compute_forces(false, false);
 }
 
 std::vector<std::pair<std::int64_t, std::int64_t>> Engine::touching_pairs() const {

@@ -232,6 +232,27 @@ TEST(Experiment, FractureEndStrainRunsOnAndRecordsTheDrop) {
     EXPECT_EQ(row[t.col("fractured")], std::stod(row[t.col("strain")]) >= fa ? "1" : "0") << row[t.col("strain")];
 }
 
+// A fracture right after the compression (no relaxation) picks the layers itself and
+// starts from the contacts the compression left outside them (once: none, as the
+// rebuild that drops the pairs inside the layers had cleared the touching flags).
+TEST(Experiment, FractureRightAfterCompressionStartsFromItsContacts) {
+  std::string toml = small_case;
+  const std::string relax = "[[stage]]\ntype = \"relax\"\ncycles = 1\n";
+  ASSERT_NE(toml.find(relax), std::string::npos);
+  toml.erase(toml.find(relax), relax.size());
+  const auto r = run_in_process("no_relax", toml);
+  const auto log = slurp(r.dir / "log.txt");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex("after compression: .* (\\d+) contacts"))) << log;
+  const double compressed = std::stod(m[1]);
+  const auto s = slurp(r.dir / "summary.json");
+  const double initial = crumble::test::json_number(s, "initial_contacts");
+  // About half the packing lies outside the two layers of 2 diameters each.
+  EXPECT_GT(initial, 0.3 * compressed) << log;
+  EXPECT_LT(initial, compressed) << log;
+  EXPECT_GT(crumble::test::json_number(s, "broken_contacts"), 0.0);
+}
+
 // Each stage records its neighbour-list rebuilds (summary.json and the log): the loose
 // grid compacts (many), the shear stages start with the layers' rebuild (at least one).
 TEST(Experiment, StagesRecordTheirListRebuilds) {

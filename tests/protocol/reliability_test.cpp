@@ -176,6 +176,42 @@ TEST(Reliability, StopInEachStageResumesToTheSameFiles) {
   }
 }
 
+TEST(Reliability, StopAtTheStartOfAStageResumesToTheSameFiles) {
+  // The stop comes just after a stage began (0 steps into it): for the relaxation that
+  // is after the layers were picked and the pairs inside them dropped, a state the
+  // checkpoint must hold consistently (once refused as "touching count" on resume).
+  const auto& ref = reference();
+  for (int s = 1; s < 3; ++s) {
+    const auto dir = scratch("start" + std::to_string(s));
+    {
+      Log log((dir / "log.txt").string(), true);
+      Experiment x(ref.ps, dir.string(), log);
+      for (int k = 0; k < s; ++k) ASSERT_EQ(x.run(-1, true), 0);
+      request_stop(SIGTERM);
+      EXPECT_EQ(x.run(), 128 + SIGTERM);
+      clear_stop();
+    }
+    const auto log = slurp(dir / "log.txt");
+    EXPECT_NE(log.find(", 0 steps into it)"), std::string::npos) << log;
+    {
+      Log quiet;
+      quiet.quiet = true;
+      auto c = Experiment::load(ref.ps, dir.string(), "checkpoint.bin", quiet);
+      EXPECT_EQ(c.state().stage, s);
+      EXPECT_EQ(c.state().stage_step, 0);
+      // The touching count and flags agree (the flags were all cleared by the rebuild).
+      EXPECT_GT(c.engine().touching, 0u);
+      EXPECT_EQ(c.engine().touching, c.engine().touching_pairs().size());
+    }
+    {
+      Log log((dir / "log.txt").string(), true);
+      auto y = Experiment::resume(ref.ps, dir.string(), log);
+      ASSERT_EQ(y.run(), 0);
+    }
+    expect_same_outputs(ref.dir, dir, "stopped at the start of stage " + std::to_string(s + 1));
+  }
+}
+
 TEST(Reliability, SigtermAndSigintFromOutsideStopCleanly) {
   const auto base = scratch("cli");
   std::string c = tiny_case;

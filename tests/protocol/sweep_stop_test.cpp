@@ -114,6 +114,13 @@ int check_runs_after_stop(const fs::path& out) {
   }
   return stopped;
 }
+// Every run's console in a sweep directory (what a failed run said).
+std::string consoles(const fs::path& out) {
+  std::string all;
+  for (const auto& e : fs::directory_iterator(out))
+    if (e.path().string().ends_with(".console.txt")) all += "--- " + e.path().filename().string() + "\n" + slurp(e.path());
+  return all;
+}
 // The table of the uninterrupted sweep (computed once).
 const std::string& reference_table() {
   static const std::string t = [] {
@@ -144,7 +151,7 @@ TEST(SweepStop, SigtermStopsTheRunsAndTheSameCommandFinishesTheRest) {
   EXPECT_FALSE(fs::exists(d / "cut" / "sweep.csv"));
   EXPECT_GE(check_runs_after_stop(d / "cut"), 1);
   const auto again = crumble::test::crumble_cli("sweep " + sweep + " --out " + (d / "cut").string() + " --no-figures");
-  ASSERT_EQ(again.code, 0) << again.out;
+  ASSERT_EQ(again.code, 0) << again.out << consoles(d / "cut");
   EXPECT_EQ(table(d / "cut" / "sweep.csv"), ref);
 }
 
@@ -172,6 +179,6 @@ TEST(SweepStop, UnderMpirunToo) {
   EXPECT_GE(stopped, 1) << "in three attempts the signal never reached a running run:\n" << console;
   const auto again = crumble::test::shell(crumble::test::mpirun_command() + exe + " sweep " + sweep +
                                           " --out " + cut.string() + " --no-figures");
-  ASSERT_EQ(again.code, 0) << again.out;
+  ASSERT_EQ(again.code, 0) << again.out << consoles(cut);
   EXPECT_EQ(table(cut / "sweep.csv"), reference_table());
 }

@@ -1,5 +1,6 @@
 // Sweeps: a tiny grid run serially and on 2 MPI ranks gives the same table; finished
-// runs are kept; bad sweep files are refused with the key named.
+// runs are kept; bad sweep files are refused with the key named; a failed run is named,
+// makes the sweep exit 1 and is retried by the same command.
 #include <gtest/gtest.h>
 
 #include "protocol/sweep.hpp"
@@ -126,4 +127,25 @@ TEST(Sweep, MeanSdAndBootstrapOfTheBreakpoint) {
   EXPECT_NEAR(cm.mean, 1.0, 0.3);
   EXPECT_GT(cm.sd, 0.01);
   EXPECT_EQ(c, crumble::bootstrap_breakpoint(noisy, 500, 7));
+}
+
+TEST(Sweep, AFailedRunIsNamedTheSweepExitsOneAndTheSameCommandRetriesIt) {
+  const auto d = setup("failed");
+  const std::string exe = CRUMBLE_BINARY;
+  const fs::path bad = d / "o" / "chi1_delta0_seed5";
+  fs::create_directories(bad);
+  std::ofstream(bad / "checkpoint.bin") << "not a checkpoint";  // its resume is refused (exit 2)
+  const std::string cmd = exe + " sweep " + (d / "sweep.toml").string() + " --out " + (d / "o").string() + " --no-figures";
+  const auto first = sh(cmd);
+  EXPECT_EQ(first.code, 1) << first.out;
+  EXPECT_NE(first.out.find("chi1_delta0_seed5 FAILED (exit 2)"), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("1 of 4 runs failed: chi1_delta0_seed5;"), std::string::npos) << first.out;
+  const auto t = table(d / "o" / "sweep.csv");
+  EXPECT_NE(t.find("chi1_delta0_seed5,failed"), std::string::npos) << t;
+  EXPECT_NE(t.find("chi3_delta2_seed5,done"), std::string::npos) << t;
+  fs::remove(bad / "checkpoint.bin");
+  const auto second = sh(cmd);
+  EXPECT_EQ(second.code, 0) << second.out;
+  EXPECT_NE(second.out.find("chi1_delta0_seed5 done"), std::string::npos) << second.out;
+  EXPECT_EQ(table(d / "o" / "sweep.csv").find("failed"), std::string::npos);
 }
