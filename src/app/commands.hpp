@@ -17,6 +17,7 @@ struct RunOptions {
   bool force = false;
   std::string resume_dir;  // non-empty: continue this run from its checkpoint
   bool previous = false;   // with resume_dir: from checkpoint.prev.bin, the one before the newest
+  std::string from;        // non-empty: a new run (out_dir) continuing this checkpoint of another run
   std::vector<std::string> sets;
 };
 int run_command(const RunOptions& o);

@@ -17,6 +17,10 @@ int main(int argc, char** argv) {
   run->add_flag("--previous", ro.previous,
                 "with --resume: continue from checkpoint.prev.bin, the checkpoint before the newest (when that one is "
                 "damaged); the newest is kept as checkpoint.rejected.bin");
+  run->add_option("--from", ro.from,
+                  "a new run (--out) continuing this checkpoint of another run, e.g. RUN/checkpoint_end_relax.bin, "
+                  "with that run's config; --set may change the stages still to run, analysis.* and output.*")
+      ->check(CLI::ExistingFile);
   run->add_option("--out", ro.out_dir, "run directory (default runs/<case name>)");
   run->add_option("--threads", ro.threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
   run->add_flag("--force", ro.force, "overwrite an existing run directory");

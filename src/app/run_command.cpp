@@ -2,8 +2,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "app/commands.hpp"
 #include "core/stop_request.hpp"
@@ -72,20 +74,86 @@ std::string pick_checkpoint(const ParamSet& ps, const std::string& dir, bool pre
   }
   throw ConfigError(problem + offer);
 }
+
+// --from: the parameters that made the checkpoint stay as they were; only those of the
+// stages still to run (from first_open on), analysis.* and output.* may change. Throws
+// ConfigError naming the first key that would change the checkpoint's past.
+void check_branch(const ParamSet& was, const ParamSet& now, std::size_t first_open, const std::string& from) {
+  std::string open;
+  for (std::size_t k = first_open; k < now.stages.size(); ++k) open += (open.empty() ? "" : ", ") + now.stages[k].type;
+  const std::string allowed = fmt::format("with --from only stage.* of the stages still to run ({}), analysis.* and "
+                                          "output.* can change",
+                                          open.empty() ? "none" : open);
+  for (const auto& [k, v] : now.values) {
+    if (k.rfind("analysis.", 0) == 0 || k.rfind("output.", 0) == 0) continue;
+    const auto it = was.values.find(k);
+    if (it == was.values.end() || it->second != v)
+      throw ConfigError(fmt::format("--from {}: '{}' would change how the checkpoint was made; {}", from, k, allowed));
+  }
+  for (std::size_t s = 0; s < first_open && s < now.stages.size(); ++s) {
+    const auto& a = was.stages[s].values;
+    const auto& b = now.stages[s].values;
+    std::set<std::string> keys;
+    for (const auto& [k, v] : a) keys.insert(k);
+    for (const auto& [k, v] : b) keys.insert(k);
+    for (const auto& k : keys)
+      if (!a.count(k) || !b.count(k) || a.at(k) != b.at(k))
+        throw ConfigError(fmt::format("--from {}: 'stage.{}.{}' would change stage {} ({}), which the checkpoint has "
+                                      "begun or done; {}",
+                                      from, now.stages[s].type, k, s + 1, now.stages[s].type, allowed));
+  }
+}
+
+// The new run directory of --from: the checkpoint as its checkpoint.bin, and the rows
+// and snapshots the source run had written up to it (the resume cuts the rows after it).
+void seed_branch(const fs::path& src, const std::string& from, const fs::path& out,
+                 const std::vector<std::pair<double, std::string>>& snapshots) {
+  fs::copy_file(from, out / "checkpoint.bin", fs::copy_options::overwrite_existing);
+  for (const char* name : {"timeseries.csv", "fracture_progress.csv", "trajectory.csv"})
+    if (fs::exists(src / name)) fs::copy_file(src / name, out / name, fs::copy_options::overwrite_existing);
+  for (const auto& [t, file] : snapshots) {
+    fs::create_directories((out / file).parent_path());
+    for (const auto& f : {fs::path(file), fs::path(file).replace_extension(".dump")})
+      if (fs::exists(src / f)) fs::copy_file(src / f, out / f, fs::copy_options::overwrite_existing);
+  }
+}
 }  // namespace
 
 int run_command(const RunOptions& o) {
   install_stop_handlers();
   if (o.threads > 0) omp_set_num_threads(o.threads);
-  const bool resuming = !o.resume_dir.empty();
+  const bool resuming = !o.resume_dir.empty(), branching = !o.from.empty();
   const std::string out = resuming ? o.resume_dir
                           : o.out_dir.empty() ? (fs::path("runs") / fs::path(o.case_file).stem()).string()
                                               : o.out_dir;
-  ParamSet ps;
+  ParamSet ps, from_ps;
   std::string checkpoint;
+  std::int32_t branch_step = 0;  // --from: the stage index the checkpoint is in
+  std::vector<std::pair<double, std::string>> snapshots;
   try {
     if (o.previous && !resuming) throw ConfigError("--previous goes with --resume DIR");
-    if (resuming) {
+    if (branching) {
+      if (resuming) throw ConfigError("--from and --resume exclude each other");
+      if (!o.case_file.empty()) throw ConfigError("--from continues with the config of the checkpoint's run: give no CASE file");
+      if (o.out_dir.empty()) throw ConfigError("--from needs --out DIR, the new run directory");
+      const fs::path src = fs::path(o.from).parent_path();
+      const auto cfg = src / "config.toml";
+      if (!fs::exists(cfg))
+        throw ConfigError(fmt::format("--from {}: no config.toml beside it (not a checkpoint of a run directory)", o.from));
+      if (fs::exists(out) && fs::equivalent(out, src)) throw ConfigError("--from: --out must be a new directory");
+      from_ps = load_config(cfg.string());
+      ps = from_ps;
+      for (const auto& s : o.sets) apply_override(ps, s);
+      validate_case(ps);
+      Log quiet;
+      quiet.quiet = true;
+      const auto x = Experiment::load(from_ps, src.string(), fs::path(o.from).filename().string(), quiet);
+      check_branch(from_ps, ps, static_cast<std::size_t>(x.state().stage + (x.state().begun ? 1 : 0)), o.from);
+      branch_step = x.state().stage;
+      snapshots = x.snapshots();
+      if (fs::exists(out) && !fs::is_empty(out) && !o.force)
+        throw ConfigError(fmt::format("run directory '{}' exists; use --force to overwrite it, or --out DIR", out));
+    } else if (resuming) {
       const auto cfg = fs::path(out) / "config.toml";
       if (!fs::exists(cfg)) throw ConfigError(fmt::format("--resume {}: no config.toml there (not a run directory)", out));
       if (!fs::exists(fs::path(out) / "checkpoint.bin") && !fs::exists(fs::path(out) / "checkpoint.prev.bin"))
@@ -105,13 +173,23 @@ int run_command(const RunOptions& o) {
   } catch (const ConfigError& err) {
     fmt::print(stderr, "error: {}\n", err.what());
     return 2;
+  } catch (const CheckpointError& err) {  // --from a file that is no intact checkpoint
+    fmt::print(stderr, "error: --from: {}\n", err.what());
+    return 2;
   }
   try {
     if (!resuming) start_run_dir(ps, out, o.force);
+    if (branching) seed_branch(fs::path(o.from).parent_path(), o.from, out, snapshots);
     Log log((fs::path(out) / "log.txt").string());
-    log.info("crumble {} {} {} -> {}", CRUMBLE_VERSION, resuming ? "resume" : "run", resuming ? out : o.case_file, out);
+    log.info("crumble {} {} {} -> {}", CRUMBLE_VERSION, resuming ? "resume" : branching ? "run --from" : "run",
+             resuming ? out : branching ? o.from : o.case_file, out);
     int rc = 0;
-    if (resuming) {
+    if (branching) {
+      log.info("branched from {} (stage {} of {}; its log holds what came before){}{}", o.from, branch_step + 1,
+               ps.stages.size(), o.sets.empty() ? "" : "; changed: ", fmt::format("{}", fmt::join(o.sets, ", ")));
+      auto x = Experiment::resume(ps, out, log);
+      rc = x.run();
+    } else if (resuming) {
       if (checkpoint != "checkpoint.bin") {
         // The newest is set aside (not rotated into checkpoint.prev.bin by the next write).
         const fs::path d(out);

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #ifdef CRUMBLE_HAVE_MPI
 #include <mpi.h>

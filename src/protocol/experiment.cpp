@@ -152,8 +152,9 @@ Experiment Experiment::resume(const ParamSet& ps, std::string out_dir, Log& log,
   truncate_rows_to((fs::path(out_dir) / "timeseries.csv").string(), x.ts_rows_);
   truncate_rows_after((fs::path(out_dir) / "trajectory.csv").string(), x.e_.step_count);
   truncate_rows_to((fs::path(out_dir) / "fracture_progress.csv").string(), x.progress_rows_);
-  log.info("resumed at step {} from {} (stage {} of {}, {} steps into it)", x.e_.step_count, name, x.st_.stage + 1,
-           ps.stages.size(), x.st_.stage_step);
+  if (!x.pvd_.empty()) x.write_pvd();  // the snapshots up to the checkpoint
+  log.info("resumed at step {} from {} (stage {} of {}, {})", x.e_.step_count, name, x.st_.stage + 1, ps.stages.size(),
+           x.st_.begun ? fmt::format("{} steps into it", x.st_.stage_step) : std::string("at its start"));
   return x;
 }
 
@@ -290,6 +291,10 @@ void Experiment::write_snapshot(const std::string& tag) {
             vtu_format_from(ps_.text("output.vtu_format")));
   write_lammps_dump((dir / (base + ".dump")).string(), e_.p, e_.box, f, e_.step_count);
   pvd_.emplace_back(e_.time, "snapshots/" + base + ".vtu");
+  write_pvd();
+}
+
+void Experiment::write_pvd() const {
   std::ofstream pvd(fs::path(out_) / "snapshots.pvd");
   pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
   for (const auto& [t, file] : pvd_) pvd << fmt::format("    <DataSet timestep=\"{:.10g}\" file=\"{}\"/>\n", t, file);

@@ -42,6 +42,8 @@ class Experiment {
 
   Engine& engine() { return e_; }
   const ExperimentState& state() const { return st_; }
+  // (time, file relative to the run directory) of the snapshots written so far.
+  const std::vector<std::pair<double, std::string>>& snapshots() const { return pvd_; }
   std::string dt_reason;
 
  private:
@@ -54,6 +56,7 @@ class Experiment {
 
   void write_checkpoint(const std::string& name);
   void write_snapshot(const std::string& tag);
+  void write_pvd() const;  // snapshots.pvd from pvd_
   void timeseries_row(const StageConfig& sc);
   void write_summary(double wall_total);
   void analyze_and_record();

@@ -1,0 +1,127 @@
+// `crumble run --from RUN/checkpoint_end_STAGE.bin --out NEW`: a new run that continues
+// another run's checkpoint with its config. Unchanged, it ends with the source run's
+// files; --set may change the stages still to run, and is refused, naming the key, for
+// anything that made the checkpoint.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <algorithm>
+#include <regex>
+
+#include "support/shell.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+using crumble::test::slurp;
+crumble::test::Cmd sh(const std::string& args) { return crumble::test::crumble_cli(args); }
+
+const char* source_case = R"(
+[sample]
+nx = 10
+ny = 10
+delta = 1.0
+seed = 4
+[contact]
+chi = 2.0
+branch = "unloading"
+[[stage]]
+type = "compress"
+max_time = 0.0006
+[[stage]]
+type = "relax"
+cycles = 0.5
+gamma0 = 0.01
+[[stage]]
+type = "fracture"
+max_strain = 0.04
+end = "strain"
+[output]
+timeseries_every = 200
+checkpoint_every = 0
+snapshot_every = 4000
+)";
+
+std::string no_wall_times(std::string s) {
+  return std::regex_replace(s, std::regex("\"wall_seconds\": [^,\\n}]*"), "\"wall_seconds\": -");
+}
+
+// The source run (made once per test process).
+const fs::path& source() {
+  static const fs::path src = [] {
+    const auto d = crumble::test::scratch_dir("crumble_from", "source");
+    std::ofstream(d / "case.toml") << source_case;
+    const auto r = sh("run " + (d / "case.toml").string() + " --out " + (d / "run").string() + " --threads 1");
+    EXPECT_EQ(r.code, 0) << r.out;
+    return d / "run";
+  }();
+  return src;
+}
+}  // namespace
+
+TEST(RunFrom, UnchangedBranchEndsWithTheSourceRunsFiles) {
+  const auto& src = source();
+  const auto d = crumble::test::scratch_dir("crumble_from", "same");
+  for (const std::string stage : {"compress", "relax"}) {
+    const auto out = d / stage;
+    const auto r = sh("run --from " + (src / ("checkpoint_end_" + stage + ".bin")).string() + " --out " +
+                      out.string() + " --threads 1");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(no_wall_times(slurp(out / "summary.json")), no_wall_times(slurp(src / "summary.json"))) << stage;
+    for (const char* f : {"timeseries.csv", "fracture_progress.csv", "snapshots.pvd"})
+      EXPECT_TRUE(slurp(out / f) == slurp(src / f)) << stage << ": " << f << " differs";
+    for (const auto& e : fs::directory_iterator(src / "snapshots"))
+      EXPECT_TRUE(slurp(out / "snapshots" / e.path().filename()) == slurp(e.path()))
+          << stage << ": " << e.path().filename() << " differs";
+    EXPECT_NE(slurp(out / "log.txt").find("branched from " + (src / ("checkpoint_end_" + stage + ".bin")).string()),
+              std::string::npos);
+  }
+}
+
+TEST(RunFrom, ChangesTheStagesStillToRun) {
+  const auto& src = source();
+  const auto out = crumble::test::scratch_dir("crumble_from", "longer") / "run";
+  const auto r = sh("run --from " + (src / "checkpoint_end_relax.bin").string() + " --out " + out.string() +
+                    " --threads 1 --set stage.fracture.max_strain=0.06");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto a = slurp(src / "summary.json"), b = slurp(out / "summary.json");
+  using crumble::test::json_number;
+  // The first two stages are the source's; the fracture ran on to strain 0.06 (0.04 there).
+  EXPECT_EQ(json_number(b, "dt"), json_number(a, "dt"));
+  EXPECT_EQ(json_number(b, "particles"), json_number(a, "particles"));
+  EXPECT_NE(slurp(out / "log.txt").find("stage fracture ended: strain limit 0.06 reached"), std::string::npos)
+      << slurp(out / "log.txt");
+  EXPECT_NE(slurp(out / "config.toml").find("max_strain = 0.06"), std::string::npos);
+  // Its progress rows begin with the source's (the same steps up to strain 0.04), but
+  // for the source's last, the stage-end row.
+  auto pa = slurp(src / "fracture_progress.csv");
+  pa.erase(pa.rfind('\n', pa.size() - 2) + 1);
+  const auto pb = slurp(out / "fracture_progress.csv");
+  ASSERT_GT(pb.size(), pa.size());
+  EXPECT_EQ(pb.substr(0, pa.size()), pa);
+  EXPECT_GE(std::count(pa.begin(), pa.end(), '\n'), 4);
+}
+
+TEST(RunFrom, RefusesWhatWouldChangeTheCheckpointsPast) {
+  const auto& src = source();
+  const auto d = crumble::test::scratch_dir("crumble_from", "refused");
+  const std::string from = " --from " + (src / "checkpoint_end_relax.bin").string() + " --out " + (d / "x").string();
+  const auto chi = sh("run" + from + " --set contact.chi=3");
+  EXPECT_EQ(chi.code, 2);
+  EXPECT_NE(chi.out.find("'contact.chi' would change how the checkpoint was made"), std::string::npos) << chi.out;
+  EXPECT_NE(chi.out.find("stages still to run (fracture)"), std::string::npos) << chi.out;
+  const auto relax = sh("run" + from + " --set stage.relax.cycles=2");
+  EXPECT_EQ(relax.code, 2);
+  EXPECT_NE(relax.out.find("'stage.relax.cycles' would change stage 2 (relax)"), std::string::npos) << relax.out;
+  EXPECT_FALSE(fs::exists(d / "x"));  // nothing written
+  const auto no_out = sh("run --from " + (src / "checkpoint_end_relax.bin").string());
+  EXPECT_EQ(no_out.code, 2);
+  EXPECT_NE(no_out.out.find("--from needs --out DIR"), std::string::npos) << no_out.out;
+  const auto not_ckpt = sh("run --from " + (src / "config.toml").string() + " --out " + (d / "y").string());
+  EXPECT_EQ(not_ckpt.code, 2);
+  EXPECT_NE(not_ckpt.out.find("not a crumble checkpoint"), std::string::npos) << not_ckpt.out;
+  // analysis.* and output.* may change.
+  const auto ok = sh("run" + from + " --threads 1 --set analysis.min_cluster=3 --set output.timeseries_every=500");
+  EXPECT_EQ(ok.code, 0) << ok.out;
+}
