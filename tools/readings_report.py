@@ -39,20 +39,20 @@ def read_progress(run_dir):
         return list(csv.DictReader(f))
 
 
-def row_at(rows, end):
+def row_at(rows, end, window=SAT_WINDOW, growth=SAT_GROWTH):
     if end == "drop":
         for r in rows:
             if r["fractured"] == "1":
                 return r
         return rows[-1]
     if end == "either":
-        return min(row_at(rows, "drop"), row_at(rows, "sat"), key=lambda r: float(r["strain"]))
+        return min(row_at(rows, "drop"), row_at(rows, "sat", window, growth), key=lambda r: float(r["strain"]))
     if end == "sat":
         for i, r in enumerate(rows):
             s = float(r["strain"])
-            before = [x for x in rows[:i] if float(x["strain"]) <= s - SAT_WINDOW + 1e-4]  # rows sit a hair below their nominal strain
+            before = [x for x in rows[:i] if float(x["strain"]) <= s - window + 1e-4]  # rows sit a hair below their nominal strain
             c1 = float(r["crack_powders"])
-            if before and c1 > 0 and c1 - float(before[-1]["crack_powders"]) <= SAT_GROWTH * c1:
+            if before and c1 > 0 and c1 - float(before[-1]["crack_powders"]) <= growth * c1:
                 return r
         return rows[-1]
     s = float(end)
