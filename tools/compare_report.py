@@ -6,7 +6,8 @@ Usage: /usr/bin/python3 tools/compare_report.py NAME=DIR [NAME=DIR ...] [--out F
 
 Each DIR holds runs named chiC_deltaD_seedS/ (a sweep's output directory); only the
 screening's points chi in {1, 3, 5} x Delta in {0, 1, 3} are read, so a full sweep can
-stand beside a 27-run comparison point.
+stand beside a 27-run comparison point. Last, what each set costs: the mean steps and
+simulated time of each stage over its runs.
 """
 import argparse
 import os
@@ -43,6 +44,23 @@ def main(argv=None):
             cells.append(" / ".join(ms(vals(runs, c, d, k)) for k in
                                     ("fractal_dimension", "free_area_fraction", "six_contact_fraction", "crack_powders")))
         L.append(f"| {c:g} | {d:g} | " + " | ".join(cells) + " |")
+    # What each set costs: steps and simulated time of each stage (summary.json stages[]).
+    types = []
+    for runs in data.values():
+        for js in runs.values():
+            for j in js:
+                for st in j.get("stages", []):
+                    if st.get("type") not in types:
+                        types.append(st.get("type"))
+    if types:
+        L += ["", "| set | " + " | ".join(f"{t}: steps / simulated s" for t in types) + " |",
+              "| --- | " + " | ".join("---" for _ in types) + " |"]
+        for name, runs in data.items():
+            cells = []
+            for t in types:
+                st = [x for js in runs.values() for j in js for x in j.get("stages", []) if x.get("type") == t]
+                cells.append(ms([float(x["steps"]) for x in st]) + " / " + ms([float(x["sim_time"]) for x in st]))
+            L.append(f"| {name} | " + " | ".join(cells) + " |")
     text = "\n".join(L) + "\n"
     write_text(text, a.out)
 

@@ -18,7 +18,9 @@ def make_set(root, df3):
                 os.makedirs(d)
                 df = {0: 1.0 + 0.2 * (seed - 1), 1: 1.3, 3: df3 + 0.2 * (seed - 1.5), 2: 9.0}[delta]
                 j = {"fractal_dimension": df, "free_area_fraction": 0.1, "six_contact_fraction": 0.5,
-                     "crack_powders": 100 * chi + seed, "fragments_min_cluster": 1}
+                     "crack_powders": 100 * chi + seed, "fragments_min_cluster": 1,
+                     "stages": [{"type": "compress", "steps": 1000 * seed, "sim_time": 0.001 * seed},
+                                {"type": "fracture", "steps": 500, "sim_time": 0.002}]}
                 with open(os.path.join(d, "summary.json"), "w") as f:
                     json.dump(j, f)
 
@@ -28,8 +30,10 @@ def test_two_sets_side_by_side(tmp_path):
     make_set(tmp_path / "b", 1.5)
     out = subprocess.run([sys.executable, SCRIPT, f"one={tmp_path / 'a'}", f"two={tmp_path / 'b'}"],
                          capture_output=True, text=True, check=True).stdout
-    row = {l.split("|")[1].strip(): [c.strip() for c in l.strip("|").split("|")] for l in out.splitlines()
-           if l.startswith("| one") or l.startswith("| two")}
+    row = {}
+    for l in out.splitlines():  # the claims table (the first rows named so)
+        if l.startswith("| one") or l.startswith("| two"):
+            row.setdefault(l.split("|")[1].strip(), [c.strip() for c in l.strip("|").split("|")])
     # rise of D_f from Delta 0 (mean 1.1) to 3 (mean df3), the same for both chi: no spread
     assert row["one"][5].startswith("0.7")
     assert row["two"][5].startswith("0.4")
@@ -37,6 +41,10 @@ def test_two_sets_side_by_side(tmp_path):
     assert row["one"][7] == "502 ± 0.55"  # chi 5 cracks: 501, 502 at three Delta values (mean 501.5)
     assert "| 1 | 3 | 1.8 ± 0.14 / 0.1 ± 0 / 0.5 ± 0 / " in out  # per point: chi 1, Delta 3 of set one
     assert "9" not in row["one"][3]  # Delta 2 never read
+    # stage costs over the 12 runs read (seeds 1 and 2 alternate): compress 1500 +- 522 steps
+    cost = [l for l in out.splitlines() if l.startswith("| set | compress")]
+    assert cost == ["| set | compress: steps / simulated s | fracture: steps / simulated s |"]
+    assert "| one | 1.5e+03 ± 5.2e+02 / 0.0015 ± 0.00052 | 500 ± 0 / 0.002 ± 0 |" in out
 
 
 def test_bad_argument_is_an_error(tmp_path):
