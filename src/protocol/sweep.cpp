@@ -73,7 +73,8 @@ SweepPlan load_sweep(const std::string& path, const std::string& out_override) {
   } catch (const toml::parse_error& e) {
     throw ConfigError(fmt::format("{}:{}:{}: {}", path, e.source().begin.line, e.source().begin.column, e.description()));
   }
-  const std::set<std::string> known = {"base", "out", "chi", "delta", "seeds", "threads_per_run", "parallel", "set"};
+  const std::set<std::string> known = {"base",     "out", "chi", "delta", "seeds", "threads_per_run", "parallel",
+                                       "set",      "from", "from_checkpoint"};
   for (auto&& [k, v] : t) {
     const std::string key(k.str());
     if (!known.count(key)) {
@@ -85,9 +86,25 @@ SweepPlan load_sweep(const std::string& path, const std::string& out_override) {
   SweepPlan plan;
   const fs::path dir = fs::absolute(path).parent_path();
   const auto base = t["base"].value<std::string>();
-  if (!base) throw ConfigError(fmt::format("{}: 'base' (the run config of every point) is required", path));
-  plan.base = fs::absolute(dir / *base).string();
-  if (!fs::exists(plan.base)) throw ConfigError(fmt::format("{}: base config '{}' does not exist", path, plan.base));
+  const auto from = t["from"].value<std::string>();
+  if (from) {
+    // Each run continues a checkpoint of the same point of another sweep, with its config.
+    if (base) throw ConfigError(fmt::format("{}: 'base' and 'from' exclude each other (a run continued from another "
+                                            "sweep's checkpoint keeps that run's config; [set] changes its later stages)",
+                                            path));
+    const auto ck = t["from_checkpoint"].value<std::string>();
+    if (!ck) throw ConfigError(fmt::format("{}: 'from' needs 'from_checkpoint', the checkpoint of each run to continue, "
+                                           "e.g. \"checkpoint_end_compress.bin\" or \"checkpoint_end_relax.bin\"", path));
+    plan.from = fs::absolute(dir / *from).string();
+    plan.from_checkpoint = *ck;
+    if (!fs::is_directory(plan.from))
+      throw ConfigError(fmt::format("{}: from = '{}' is not a directory (a sweep's output directory)", path, plan.from));
+  } else {
+    if (t["from_checkpoint"]) throw ConfigError(fmt::format("{}: 'from_checkpoint' goes with 'from'", path));
+    if (!base) throw ConfigError(fmt::format("{}: 'base' (the run config of every point) is required", path));
+    plan.base = fs::absolute(dir / *base).string();
+    if (!fs::exists(plan.base)) throw ConfigError(fmt::format("{}: base config '{}' does not exist", path, plan.base));
+  }
   plan.out = !out_override.empty() ? out_override
              : t["out"].value<std::string>() ? (dir / *t["out"].value<std::string>()).string()
                                              : (fs::path("runs") / fs::path(path).stem()).string();
@@ -132,6 +149,12 @@ std::vector<std::string> run_arguments(const SweepPlan& plan, const SweepPoint& 
   if (fs::exists(dir / "summary.json")) return {};
   const std::string threads = std::to_string(plan.threads_per_run);
   if (fs::exists(dir / "checkpoint.bin")) return {exe, "run", "--resume", dir.string(), "--threads", threads};
+  if (!plan.from.empty()) {  // chi, Delta and the seed are the source run's (the same name)
+    std::vector<std::string> a = {exe,        "run",   "--from",  (fs::path(plan.from) / pt.name / plan.from_checkpoint).string(),
+                                  "--out",    dir.string(), "--force", "--threads", threads};
+    for (const auto& s : plan.sets) a.insert(a.end(), {"--set", s});
+    return a;
+  }
   std::vector<std::string> a = {exe, "run", plan.base, "--out", dir.string(), "--force", "--threads", threads};
   for (const auto& s : plan.sets) a.insert(a.end(), {"--set", s});
   a.insert(a.end(), {"--set", fmt::format("contact.chi={}", pt.chi), "--set", fmt::format("sample.delta={}", pt.delta),

@@ -23,12 +23,16 @@ struct SweepPlan {
   std::vector<std::string> sets;    // key=value overrides for every run
   int threads_per_run = 1;
   int parallel = 0;                 // local concurrent runs (0: cores / threads_per_run)
+  // Non-empty: every run continues the checkpoint from_checkpoint of the run of the same
+  // name in this other sweep directory (crumble run --from), instead of starting anew.
+  std::string from;
+  std::string from_checkpoint;
 };
 
 // Reads SWEEP.toml; throws ConfigError naming the bad key or value.
 SweepPlan load_sweep(const std::string& path, const std::string& out_override);
-// The command line of one run: fresh, or --resume when a checkpoint exists; empty when
-// the run is already done (summary.json present).
+// The command line of one run: fresh (or --from the source sweep's run), or --resume
+// when a checkpoint exists; empty when the run is already done (summary.json present).
 std::vector<std::string> run_arguments(const SweepPlan& plan, const SweepPoint& pt, const std::string& exe);
 // Runs one point as a child process (stdout/stderr to <run>.console.txt); returns its exit code.
 int run_point(const SweepPlan& plan, const SweepPoint& pt, const std::string& exe);

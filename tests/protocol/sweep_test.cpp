@@ -11,11 +11,13 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <regex>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace fs = std::filesystem;
+using crumble::test::slurp;
 
 namespace {
 const char* tiny_base = R"(
@@ -148,4 +150,53 @@ TEST(Sweep, AFailedRunIsNamedTheSweepExitsOneAndTheSameCommandRetriesIt) {
   EXPECT_EQ(second.code, 0) << second.out;
   EXPECT_NE(second.out.find("chi1_delta0_seed5 done"), std::string::npos) << second.out;
   EXPECT_EQ(table(d / "o" / "sweep.csv").find("failed"), std::string::npos);
+}
+
+// from = another sweep's directory: every run continues that sweep's run of the same name
+// from a stage-end checkpoint. Unchanged, the table is the source's; with a later stage
+// changed, the earlier stages' records stay the source's.
+TEST(Sweep, FromAnotherSweepsCheckpoints) {
+  const auto d = setup("from");
+  const std::string exe = CRUMBLE_BINARY;
+  ASSERT_EQ(sh(exe + " sweep " + (d / "sweep.toml").string() + " --out " + (d / "src").string() + " --no-figures").code, 0);
+  const std::string grid = "chi = [1.0, 3.0]\ndelta = [0.0, 2.0]\nseeds = [5]\nthreads_per_run = 1\n";
+  std::ofstream(d / "same.toml") << "from = \"src\"\nfrom_checkpoint = \"checkpoint_end_compress.bin\"\n" << grid
+                                 << "[set]\n\"stage.relax.gamma0\" = 0.01\n";
+  const auto same = sh(exe + " sweep " + (d / "same.toml").string() + " --out " + (d / "same").string() + " --no-figures");
+  ASSERT_EQ(same.code, 0) << same.out;
+  EXPECT_EQ(table(d / "same" / "sweep.csv"), table(d / "src" / "sweep.csv"));
+  EXPECT_NE(slurp(d / "same" / "chi3_delta2_seed5" / "log.txt").find("branched from " + (d / "src").string()),
+            std::string::npos);
+  std::ofstream(d / "longer.toml") << "from = \"src\"\nfrom_checkpoint = \"checkpoint_end_relax.bin\"\n" << grid
+                                   << "[set]\n\"stage.fracture.max_strain\" = 0.05\n";
+  const auto longer = sh(exe + " sweep " + (d / "longer.toml").string() + " --out " + (d / "longer").string() + " --no-figures");
+  ASSERT_EQ(longer.code, 0) << longer.out;
+  const std::regex stage("\\{\"type\": \"(\\w+)\", \"steps\": (\\d+)");
+  auto steps = [&](const fs::path& s) {
+    std::vector<std::string> out;
+    const auto text = slurp(s);
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), stage); it != std::sregex_iterator(); ++it)
+      out.push_back((*it)[1].str() + " " + (*it)[2].str());
+    return out;
+  };
+  const auto a = steps(d / "src" / "chi1_delta0_seed5" / "summary.json");
+  const auto b = steps(d / "longer" / "chi1_delta0_seed5" / "summary.json");
+  ASSERT_EQ(a.size(), 3u);
+  ASSERT_EQ(b.size(), 3u);
+  EXPECT_EQ(a[0], b[0]);  // compression and relaxation: the source's
+  EXPECT_EQ(a[1], b[1]);
+  EXPECT_NE(a[2], b[2]);  // the fracture ran on to 0.05 (0.03 there)
+  // The sweep file's errors name the keys.
+  std::ofstream(d / "both.toml") << "base = \"base.toml\"\nfrom = \"src\"\nfrom_checkpoint = \"x.bin\"\n" << grid;
+  const auto both = sh(exe + " sweep " + (d / "both.toml").string() + " --no-figures");
+  EXPECT_EQ(both.code, 2);
+  EXPECT_NE(both.out.find("'base' and 'from' exclude each other"), std::string::npos) << both.out;
+  std::ofstream(d / "nock.toml") << "from = \"src\"\n" << grid;
+  const auto nock = sh(exe + " sweep " + (d / "nock.toml").string() + " --no-figures");
+  EXPECT_EQ(nock.code, 2);
+  EXPECT_NE(nock.out.find("'from' needs 'from_checkpoint'"), std::string::npos) << nock.out;
+  std::ofstream(d / "nodir.toml") << "from = \"missing\"\nfrom_checkpoint = \"x.bin\"\n" << grid;
+  const auto nodir = sh(exe + " sweep " + (d / "nodir.toml").string() + " --no-figures");
+  EXPECT_EQ(nodir.code, 2);
+  EXPECT_NE(nodir.out.find("is not a directory"), std::string::npos) << nodir.out;
 }
