@@ -6,6 +6,13 @@
 
 namespace crumble {
 
+double max_jitter(const SampleSpec& s) {
+  // Two neighbours one pitch apart along (c, d) with |c| + |d| largest approach by
+  // j (|c| + |d|) each: 1 on an axis, cos 60 + sin 60 = (1 + sqrt 3) / 2 on a diagonal.
+  const double reach = s.hex ? 0.5 * (1.0 + std::sqrt(3.0)) : 1.0;
+  return 0.5 * (1.0 - 1.0 / s.spacing) / reach;
+}
+
 Sample make_sample(const SampleSpec& s) {
   if (s.nx < 3 || s.ny < 3) throw std::invalid_argument("sample grid must be at least 3 x 3");
   const double sigma = 0.01 * s.delta * s.a0;
@@ -16,8 +23,7 @@ Sample make_sample(const SampleSpec& s) {
   out.pitch = s.spacing * 2.0 * amax;
   const double row = s.hex ? 0.5 * std::sqrt(3.0) * out.pitch : out.pitch;  // nearest neighbours stay one pitch apart
   // The gap left at the largest radius bounds the jitter so that no two powders touch.
-  const double jmax = 0.5 * (out.pitch - 2.0 * amax);
-  const double j = std::min(s.jitter * out.pitch, 0.999 * jmax);
+  const double j = std::min(s.jitter, 0.999 * max_jitter(s)) * out.pitch;
   std::mt19937_64 rng(s.seed);
   std::normal_distribution<double> g(s.a0, sigma > 0 ? sigma : 1.0);
   std::uniform_real_distribution<double> u(-1.0, 1.0);

@@ -28,5 +28,9 @@ struct Sample {
 };
 
 Sample make_sample(const SampleSpec& s);
+// The largest grid offset (per coordinate, as a fraction of the pitch) that keeps every
+// two neighbours apart at the largest radius: 0.5 (1 - 1/spacing) on the square grid's
+// axis neighbours, 1/(1 + sqrt 3) (1 - 1/spacing) on the hexagonal grid's diagonal ones.
+double max_jitter(const SampleSpec& s);
 
 }  // namespace crumble

@@ -24,16 +24,13 @@ double skin_of(const ParamSet& ps, const Particles& p) {
 // lies inside the box (section 3: "no two touching").
 void check_grid(const ParamSet& ps) {
   const SampleSpec s = sample_spec(ps);
-  const double sigma = 0.01 * s.delta * s.a0;
-  const double amax = s.a0 + s.truncation * sigma;
-  const double pitch = s.spacing * 2.0 * amax;
-  const double jmax = 0.5 * (pitch - 2.0 * amax);
-  if (s.jitter * pitch > 0.999 * jmax)
+  if (s.jitter > 0.999 * max_jitter(s))
     throw ConfigError(fmt::format(
         "{}sample.jitter = {:g} is more than the gap between the grid's powders allows: with sample.spacing = {:g} "
-        "the offset must stay below 0.5 (1 - 1/spacing) = {:.4g} of the pitch, or neighbours could overlap (the "
-        "sample would silently use less); lower sample.jitter or raise sample.spacing",
-        ps.where("sample.jitter"), s.jitter, s.spacing, 0.999 * jmax / pitch));
+        "on the {} grid the offset must stay below {} (1 - 1/spacing) = {:.4g} of the pitch, or neighbours could "
+        "overlap (the sample would silently use less); lower sample.jitter or raise sample.spacing",
+        ps.where("sample.jitter"), s.jitter, s.spacing, s.hex ? "hexagonal" : "square",
+        s.hex ? "1/(1 + sqrt 3)" : "0.5", 0.999 * max_jitter(s)));
   const Sample smp = make_sample(s);
   PlacementRules r;
   r.max_overlap = 0.0;
@@ -45,9 +42,8 @@ void check_grid(const ParamSet& ps) {
                        k % static_cast<std::size_t>(s.nx) + 1);
   };
   r.hint = fmt::format("the sample.* parameters (spacing = {:g}, jitter = {:g}, lattice = {}, delta = {:g}, "
-                       "truncation = {:g}) give an impossible start: raise sample.spacing or lower sample.jitter{}",
-                       s.spacing, s.jitter, s.hex ? "hex" : "square", s.delta, s.truncation,
-                       s.hex ? " (the hexagonal grid's diagonal neighbours need jitter below 0.37 (1 - 1/spacing))" : "");
+                       "truncation = {:g}) give an impossible start: raise sample.spacing or lower sample.jitter",
+                       s.spacing, s.jitter, s.hex ? "hex" : "square", s.delta, s.truncation);
   check_placement(smp.p, smp.box, r);
 }
 

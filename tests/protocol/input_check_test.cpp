@@ -106,12 +106,19 @@ TEST(InputCheck, GridJitterBeyondTheGapAndHexOverlaps) {
   std::string c = grid_case;
   std::ofstream(t.d / "case.toml") << std::string(c).replace(c.find("jitter = 0.0095"), 15, "jitter = 0.2");
   auto r = crumble::test::crumble_cli("run " + (t.d / "case.toml").string() + " --out " + (t.d / "out").string());
-  expect_refused(t, r, {(t.d / "case.toml").string() + ":6: sample.jitter = 0.2 is more than the gap", "0.009794"});
-  // Within the gap, but the hexagonal grid's diagonal neighbours can still meet.
+  expect_refused(t, r, {(t.d / "case.toml").string() + ":6: sample.jitter = 0.2 is more than the gap", "0.00717"});
+  // Within the square grid's bound 0.5 (1 - 1/1.02) = 0.0098, but the hexagonal grid's
+  // diagonal neighbours can meet above 0.366 (1 - 1/1.02) = 0.00717: refused up front,
+  // whatever the seed (it had been left to the placement check, which some seeds pass).
   std::ofstream(t.d / "case.toml") << c;
   r = crumble::test::crumble_cli("run " + (t.d / "case.toml").string() + " --out " + (t.d / "out").string());
-  expect_refused(t, r, {"grid sample row", "overlaps the powder of grid sample row", "hexagonal grid's diagonal"});
-  // The square grid with the same jitter is fine (axis neighbours only).
+  expect_refused(t, r, {":6: sample.jitter = 0.0095 is more than the gap", "hexagonal grid", "1/(1 + sqrt 3)",
+                        "= 0.00717 of the pitch"});
+  // The square grid: refused above 0.5 (1 - 1/1.02) = 0.0098, fine below (axis neighbours only).
+  std::string sq = std::string(c).replace(c.find("\"hex\""), 5, "\"square\"");
+  std::ofstream(t.d / "case.toml") << std::string(sq).replace(sq.find("jitter = 0.0095"), 15, "jitter = 0.0100");
+  r = crumble::test::crumble_cli("run " + (t.d / "case.toml").string() + " --out " + (t.d / "out").string());
+  expect_refused(t, r, {"sample.jitter = 0.01 is more than the gap", "on the square grid", "0.5 (1 - 1/spacing) = 0.009794"});
   std::ofstream(t.d / "case.toml") << std::string(c).replace(c.find("\"hex\""), 5, "\"square\"");
   r = crumble::test::crumble_cli("run " + (t.d / "case.toml").string() + " --out " + (t.d / "out").string());
   EXPECT_EQ(r.code, 0) << r.out;
