@@ -186,7 +186,7 @@ int run_command(const RunOptions& o) {
     int rc = 0;
     if (branching) {
       log.info("branched from {} (stage {} of {}; its log holds what came before){}{}", o.from, branch_step + 1,
-               ps.stages.size(), o.sets.empty() ? "" : "; changed: ", fmt::format("{}", fmt::join(o.sets, ", ")));
+               ps.stages.size(), o.sets.empty() ? "" : "; changed: ", fmt::join(o.sets, ", "));
       auto x = Experiment::resume(ps, out, log);
       rc = x.run();
     } else if (resuming) {

@@ -171,14 +171,11 @@ int sweep_command(const std::string& file, const std::string& out, bool figures)
                    signal_name(sig), done, plan.points.size());
       rc = 128 + sig;
     } else if (rank == 0) {
-      write_sweep_tables(plan);
+      const auto failed = write_sweep_tables(plan);
       fmt::print(stderr, "[sweep] tables: {0}/sweep.csv, {0}/breakpoints.csv\n", plan.out);
       if (figures) make_figures(plan.out);
-      // A run without its summary failed (status "failed" in sweep.csv): exit 1, and say
-      // where its console is; the same command retries it.
-      std::vector<std::string> failed;
-      for (const auto& pt : plan.points)
-        if (!fs::exists(fs::path(plan.out) / pt.name / "summary.json")) failed.push_back(pt.name);
+      // A failed run (no summary): exit 1, and say where its console is; the same
+      // command retries it.
       if (!failed.empty()) {
         fmt::print(stderr, "[sweep] {} of {} runs failed: {}; see {}/<run>.console.txt; the same command retries them\n",
                    failed.size(), plan.points.size(), fmt::join(failed, ", "), plan.out);

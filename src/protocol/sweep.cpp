@@ -206,7 +206,7 @@ int run_point(const SweepPlan& plan, const SweepPoint& pt, const std::string& ex
   return WIFEXITED(st) ? WEXITSTATUS(st) : WIFSIGNALED(st) ? 128 + WTERMSIG(st) : 128;
 }
 
-void write_sweep_tables(const SweepPlan& plan) {
+std::vector<std::string> write_sweep_tables(const SweepPlan& plan) {
   const std::vector<std::string> keys = {"particles",          "fractal_dimension",     "fractal_fit_r2",
                                          "free_area_fraction", "mean_coordination",     "six_contact_fraction",
                                          "crack_powders",      "crack_clusters",        "broken_contacts",
@@ -224,6 +224,7 @@ void write_sweep_tables(const SweepPlan& plan) {
                                               "fragments_min_cluster", "largest_fragment_fraction",
                                               "crack_bottom_fraction", "crack_top_fraction"};
   std::map<std::pair<double, double>, std::map<std::string, std::vector<double>>> vals;
+  std::vector<std::string> failed;
   for (const auto& pt : plan.points) {
     const fs::path sum = fs::path(plan.out) / pt.name / "summary.json";
     std::string text;
@@ -233,6 +234,7 @@ void write_sweep_tables(const SweepPlan& plan) {
       ss << in.rdbuf();
       text = ss.str();
     }
+    if (text.empty()) failed.push_back(pt.name);
     csv << fmt::format("{},{},{},{},{}", pt.chi, pt.delta, pt.seed, pt.name, text.empty() ? "failed" : "done");
     for (const auto& k : keys) csv << "," << (text.empty() ? "" : json_value(text, k));
     csv << "\n";
@@ -288,6 +290,7 @@ void write_sweep_tables(const SweepPlan& plan) {
     bp << fmt::format("{},{},{},{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{}\n", chi, f.breakpoint, f.slope_left,
                       f.slope_right, f.rms, x.size(), f.y_break, b.mean, b.sd, pct(0.16), pct(0.84), boot.size());
   }
+  return failed;
 }
 
 MeanSd mean_sd(const std::vector<double>& v) {
