@@ -9,7 +9,8 @@ Usage: /usr/bin/python3 tools/window_report.py RUN_DIR... [--windows 0.04,0.08]
 For each run and window W: the strain of the first row whose crack powders grew by at
 most GROWTH of themselves over W (what stage.fracture.end = "saturation" with
 saturation_strain = W stops at; the last row if never), with the crack powders, D_f,
-fragments of >= 7 powders and the largest fragment's share there; then the same at the
+fragments of >= 7 powders, the largest fragment's share and the share of the crack powders
+in the lowest and highest tenth of the height there ('-' for rows of builds before that column); then the same at the
 drop-or-saturation end, and the row at the strain limit. Markdown on stdout or FILE.
 """
 import argparse
@@ -21,10 +22,17 @@ from readings_report import fnum, read_progress, row_at  # noqa: E402
 from screening_report import write_text  # noqa: E402
 
 
+def share(r, key):
+    """A share of the crack powders; '-' for rows of older builds (no such column) or no cracks."""
+    v = fnum(r.get(key))
+    return "-" if v != v else f"{v:.2f}"
+
+
 def cells(r, rows):
     limit = " (limit)" if r is rows[-1] else ""  # the rule never held before the last row
     return (f"{fnum(r['strain']):.2f}{limit} | {int(fnum(r['crack_powders']))} | {fnum(r['fractal_dimension']):.3f} | "
-            f"{int(fnum(r['fragments_min_cluster']))} | {fnum(r['largest_fragment_fraction']):.3f}")
+            f"{int(fnum(r['fragments_min_cluster']))} | {fnum(r['largest_fragment_fraction']):.3f} | "
+            f"{share(r, 'crack_bottom_fraction')} / {share(r, 'crack_top_fraction')}")
 
 
 def main(argv=None):
@@ -40,8 +48,8 @@ def main(argv=None):
         sys.exit(f"--windows {a.windows!r}: expected strains separated by commas, e.g. 0.04,0.08")
     if any(w <= 0 for w in windows):
         sys.exit(f"--windows {a.windows!r}: every window must be > 0")
-    L = ["| run | end | strain | crack powders | D_f | fragments (>= 7) | largest fragment |",
-         "| --- | --- | --- | --- | --- | --- | --- |"]
+    L = ["| run | end | strain | crack powders | D_f | fragments (>= 7) | largest fragment | bottom / top tenth |",
+         "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for run in a.runs:
         path = os.path.join(run, "fracture_progress.csv")
         if not os.path.exists(path):

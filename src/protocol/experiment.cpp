@@ -18,6 +18,7 @@
 #include "io/binary_stream.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
+#include "io/csv_header.hpp"
 #include "io/json.hpp"
 #include "io/progress.hpp"
 #include "io/snapshot.hpp"
@@ -349,17 +350,24 @@ void Experiment::progress_row() {
   }
   const RunAnalysis a = analyze_now(map);
   const std::string path = (fs::path(out_) / "fracture_progress.csv").string();
+  static const std::string header =
+      "step,time,strain,shear_force,broken_contacts,crack_powders_before_cut,crack_powders,crack_clusters,"
+      "fractal_dimension,fractal_fit_r2,fragments_min_cluster,largest_fragment_fraction,fractured,"
+      "crack_bottom_fraction,crack_top_fraction";
   const bool fresh = !fs::exists(path);
+  if (!fresh) widen_csv_header(path, header);
   std::ofstream f(path, std::ios::app);
-  if (fresh)
-    f << "step,time,strain,shear_force,broken_contacts,crack_powders_before_cut,crack_powders,crack_clusters,"
-         "fractal_dimension,fractal_fit_r2,fragments_min_cluster,largest_fragment_fraction,fractured\n";
-  f << fmt::format("{},{:.10g},{:.8g},{:.8g},{},{},{},{},{},{},{},{:.6g},{}\n", e_.step_count, e_.time, strain,
+  if (fresh) f << header << "\n";
+  // The share of the kept crack powders in the lowest and highest tenth of the height
+  // (summary.json's crack_bottom_fraction / crack_top_fraction); empty without cracks.
+  const bool prof = !a.height_profile.empty();
+  f << fmt::format("{},{:.10g},{:.8g},{:.8g},{},{},{},{},{},{},{},{:.6g},{},{},{}\n", e_.step_count, e_.time, strain,
                    -e_.rigid.fx, a.broken_contacts, a.cracks.n_crack, a.cracks.n_kept, a.cracks.cluster_sizes.size(),
                    a.has_fractal ? fmt::format("{:.6g}", a.boxes.fractal_dimension) : "",
                    a.has_fractal ? fmt::format("{:.6g}", a.boxes.r2) : "", a.fragments.count(a.min_cluster),
-                   a.largest_fragment_fraction(),
-                   st_.fractured_strain >= 0 ? 1 : 0);
+                   a.largest_fragment_fraction(), st_.fractured_strain >= 0 ? 1 : 0,
+                   prof ? fmt::format("{:.6g}", a.height_profile.front()) : "",
+                   prof ? fmt::format("{:.6g}", a.height_profile.back()) : "");
   f.flush();
   if (!f) throw std::runtime_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
   ++progress_rows_;

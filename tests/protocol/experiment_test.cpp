@@ -205,6 +205,19 @@ TEST(Experiment, FractureProgressRowsEveryStrainStepLastOneIsTheSummary) {
     ASSERT_NE(at, std::string::npos);
     EXPECT_NEAR(std::stod(summary.substr(at + 21)), std::stod(t.rows.back()[cd]), 1e-5);
   }
+  // Where the crack powders are: empty before any, then shares in [0, 1], the last
+  // row's those of summary.json.
+  const auto cbot = t.col("crack_bottom_fraction"), ctop = t.col("crack_top_fraction");
+  EXPECT_EQ(t.rows[0][cbot], "");
+  ASSERT_GT(std::stoi(t.rows.back()[ck]), 0);
+  for (const auto& row : t.rows) {
+    if (std::stoi(row[ck]) == 0) continue;
+    const double b = std::stod(row[cbot]), u = std::stod(row[ctop]);
+    EXPECT_GE(b, 0.0);
+    EXPECT_LE(b + u, 1.0 + 1e-12);
+  }
+  EXPECT_NEAR(crumble::test::json_number(summary, "crack_bottom_fraction"), std::stod(t.rows.back()[cbot]), 1e-5);
+  EXPECT_NEAR(crumble::test::json_number(summary, "crack_top_fraction"), std::stod(t.rows.back()[ctop]), 1e-5);
 }
 
 // stage.fracture.end: "drop" stops when the drop criterion holds; "strain" runs on to
