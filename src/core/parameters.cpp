@@ -116,7 +116,7 @@ std::vector<ParamSpec> make_table() {
       real("stage.relax.velocity", "m/s", "0.16", 0.0, 1e3, "V_e, gray speed (Table 2)", true),
       real("stage.relax.pressure", "N/m", "100.0", 0.0, 1e6, "P_0 on gray (Table 2)"),
       real("stage.relax.gamma0", "-", "2.35e-2", 0.0, 10.0, "strain amplitude gamma_0 (Table 2)", true),
-      real("stage.relax.cycles", "-", "2.0", 0.0, 1e6, "number of triangle-wave cycles (not in the paper)"),
+      real("stage.relax.cycles", "-", "0.5", 0.0, 1e6, "number of triangle-wave cycles (not in the paper; 0.5: docs/fidelity.md)"),
       flag("stage.relax.adhesion", "true", "adhesion on during this stage"),
       // stage 4: fracture by steady shear under P_1 (Fig. 2 (3))
       real("stage.fracture.velocity", "m/s", "0.16", 0.0, 1e3, "V_e, gray speed (Table 2)", true),
