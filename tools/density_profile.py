@@ -52,6 +52,18 @@ def slabs(phi, per):
     return [float(phi[k:k + per].mean()) for k in range(0, len(phi) - per + 1, per)]
 
 
+def slab_profile(path, slab):
+    """(height bin, fine profile, slabs from the bottom, slabs from the top, bulk) of a
+    dump, in slabs of `slab` mean diameters; ValueError if the packing is under 11 slabs high."""
+    width, y, r = read_dump(path)
+    h, phi = profile(width, y, r)
+    per = max(1, int(round(slab * 40)))
+    bottom, top = slabs(phi, per), slabs(phi[::-1], per)
+    if len(bottom) < 11:
+        raise ValueError(f"{path}: the packing is under 11 slabs of {slab:g} diameters high")
+    return h / (2.0 * r.mean()), phi, bottom, top, float(np.median(bottom[5:-5]))
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("dumps", nargs="+")
@@ -63,16 +75,13 @@ def main(argv=None):
         sys.exit("--slab must be > 0 and --slabs >= 1")
     rows = []
     for path in a.dumps:
-        width, y, r = read_dump(path)
-        h, phi = profile(width, y, r)
-        per = max(1, int(round(a.slab * 40)))
-        bottom, top = slabs(phi, per), slabs(phi[::-1], per)
-        if len(bottom) < 11:
-            sys.exit(f"{path}: the packing is under 11 slabs of {a.slab:g} diameters high")
-        bulk = float(np.median(bottom[5:-5]))
+        try:
+            hd, phi, bottom, top, bulk = slab_profile(path, a.slab)
+        except ValueError as e:
+            sys.exit(str(e))
         print(f"{path}: bulk {bulk:.3f}; from the bottom: " + " ".join(f"{v:.3f}" for v in bottom[:a.slabs]) +
               "; from the top: " + " ".join(f"{v:.3f}" for v in top[:a.slabs]))
-        rows += [(path, (k + 0.5) * h / (2.0 * r.mean()), v) for k, v in enumerate(phi)]
+        rows += [(path, (k + 0.5) * hd, v) for k, v in enumerate(phi)]
     if a.csv:
         with open(a.csv, "w") as f:
             f.write("dump,height_diameters,area_fraction\n")

@@ -25,10 +25,8 @@ import os
 import sys
 import tomllib
 
-import numpy as np
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from density_profile import profile, read_dump, slabs  # noqa: E402
+from density_profile import slab_profile  # noqa: E402
 from readings_report import fnum, read_progress, row_at  # noqa: E402
 from screening_report import write_text  # noqa: E402
 from window_report import share  # noqa: E402
@@ -39,13 +37,11 @@ def slab_pair(run, stage, slab):
     dumps = sorted(glob.glob(os.path.join(run, "snapshots", f"end_{stage}_*.dump")))
     if not dumps:
         return None
-    width, y, r = read_dump(dumps[-1])
-    _, phi = profile(width, y, r)
-    per = max(1, int(round(slab * 40)))
-    bottom, top = slabs(phi, per), slabs(phi[::-1], per)
-    if len(bottom) < 11:
+    try:
+        _, _, bottom, top, bulk = slab_profile(dumps[-1], slab)
+    except ValueError:  # under 11 slabs high
         return None
-    return bottom[1], top[1], float(np.median(bottom[5:-5]))
+    return bottom[1], top[1], bulk
 
 
 def relax_cycles(run):

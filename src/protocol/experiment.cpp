@@ -60,6 +60,12 @@ void truncate_rows_to(const std::string& path, std::uint64_t rows) {
   std::ofstream(path, std::ios::trunc) << out;
 }
 
+// fracture_progress.csv's columns (an older build's file is widened to them on resume).
+const std::string progress_header =
+    "step,time,strain,shear_force,broken_contacts,crack_powders_before_cut,crack_powders,crack_clusters,"
+    "fractal_dimension,fractal_fit_r2,fragments_min_cluster,largest_fragment_fraction,fractured,"
+    "crack_bottom_fraction,crack_top_fraction";
+
 void put_state(BinaryWriter& w, const ExperimentState& s) {
   w.put(s.stage);
   w.put(s.begun);
@@ -152,7 +158,9 @@ Experiment Experiment::resume(const ParamSet& ps, std::string out_dir, Log& log,
   Experiment x = load(ps, out_dir, name, log);
   truncate_rows_to((fs::path(out_dir) / "timeseries.csv").string(), x.ts_rows_);
   truncate_rows_after((fs::path(out_dir) / "trajectory.csv").string(), x.e_.step_count);
-  truncate_rows_to((fs::path(out_dir) / "fracture_progress.csv").string(), x.progress_rows_);
+  const std::string progress = (fs::path(out_dir) / "fracture_progress.csv").string();
+  truncate_rows_to(progress, x.progress_rows_);
+  widen_csv_header(progress, progress_header);  // rows of an older build (a resume or --from) line up
   if (!x.pvd_.empty()) x.write_pvd();  // the snapshots up to the checkpoint
   log.info("resumed at step {} from {} (stage {} of {}, {})", x.e_.step_count, name, x.st_.stage + 1, ps.stages.size(),
            x.st_.begun ? fmt::format("{} steps into it", x.st_.stage_step) : std::string("at its start"));
@@ -350,14 +358,9 @@ void Experiment::progress_row() {
   }
   const RunAnalysis a = analyze_now(map);
   const std::string path = (fs::path(out_) / "fracture_progress.csv").string();
-  static const std::string header =
-      "step,time,strain,shear_force,broken_contacts,crack_powders_before_cut,crack_powders,crack_clusters,"
-      "fractal_dimension,fractal_fit_r2,fragments_min_cluster,largest_fragment_fraction,fractured,"
-      "crack_bottom_fraction,crack_top_fraction";
   const bool fresh = !fs::exists(path);
-  if (!fresh) widen_csv_header(path, header);
   std::ofstream f(path, std::ios::app);
-  if (fresh) f << header << "\n";
+  if (fresh) f << progress_header << "\n";
   // The share of the kept crack powders in the lowest and highest tenth of the height
   // (summary.json's crack_bottom_fraction / crack_top_fraction); empty without cracks.
   const bool prof = !a.height_profile.empty();

@@ -103,6 +103,25 @@ TEST(RunFrom, ChangesTheStagesStillToRun) {
   EXPECT_GE(std::count(pa.begin(), pa.end(), '\n'), 4);
 }
 
+// A source written by an older build (fracture_progress.csv without the last two
+// columns): the branch widens the header on resume, so its rows line up with it and
+// equal the source's own.
+TEST(RunFrom, WidensAnOlderBuildsProgressHeader) {
+  const auto& src = source();
+  const auto d = crumble::test::scratch_dir("crumble_from", "old_header");
+  fs::copy(src, d / "src", fs::copy_options::recursive);
+  const std::string rows = slurp(src / "fracture_progress.csv");
+  const std::string header = rows.substr(0, rows.find('\n'));
+  const std::string tail = ",crack_bottom_fraction,crack_top_fraction";
+  ASSERT_EQ(header.substr(header.size() - tail.size()), tail);
+  std::ofstream(d / "src" / "fracture_progress.csv") << header.substr(0, header.size() - tail.size()) << "\n";
+  const auto out = d / "run";
+  const auto r = sh("run --from " + (d / "src" / "checkpoint_end_relax.bin").string() + " --out " + out.string() +
+                    " --threads 1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(slurp(out / "fracture_progress.csv"), rows);
+}
+
 TEST(RunFrom, RefusesWhatWouldChangeTheCheckpointsPast) {
   const auto& src = source();
   const auto d = crumble::test::scratch_dir("crumble_from", "refused");
