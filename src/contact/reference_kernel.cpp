@@ -10,6 +10,7 @@ std::size_t ReferenceKernel::compute(Particles& p, const Box& box, const Contact
   for (std::size_t a = 0; a < n; ++a) p.fx[a] = p.fy[a] = p.torque[a] = 0.0;
   std::map<std::pair<std::int64_t, std::int64_t>, ContactHistory> next;
   std::size_t count = 0;
+  virial = {};
   for (std::size_t a = 0; a < n; ++a) {
     for (std::size_t b = a + 1; b < n; ++b) {
       if (p.group[a] == p.group[b] && p.group_of(a) != Group::Free) continue;
@@ -37,6 +38,9 @@ std::size_t ReferenceKernel::compute(Particles& p, const Box& box, const Contact
       p.fy[a] += fy;
       p.fx[b] -= fx;
       p.fy[b] -= fy;
+      virial[0] -= dx * fx;
+      virial[1] -= dy * fy;
+      virial[2] -= dx * fy;
       p.torque[a] += p.radius[a] * f.fs;
       p.torque[b] += p.radius[b] * f.fs;
     }

@@ -92,13 +92,14 @@ std::vector<ParamSpec> make_table() {
       // stages: a free flight of given duration
       real("stage.free.duration", "s", "", 0.0, inf, "duration of the free stage", true),
       // stage 1: compression under P_e (Fig. 2 (1)), by a piston wall or homogeneously
-      choice("stage.compress.mode", "\"piston\"", {"piston", "affine"},
-             "piston: a flat top wall pushed by P_e; affine: height shrinks, every y remapped, rate driven to P_e"),
+      choice("stage.compress.mode", "\"piston\"", {"piston", "affine", "isotropic"},
+             "piston: a flat top wall pushed by P_e; affine: height shrinks, every y remapped, rate driven to P_e; "
+             "isotropic: height and periodic width shrink, every x and y remapped, each rate driven to P_e"),
       real("stage.compress.pressure", "N/m", "25.0", 0.0, 1e6, "P_e, wall force per unit width (Table 2)", true),
       real("stage.compress.wall_mass", "-", "1.0", 0.0, 1e6, "piston: wall mass in units of one grid row of mean powders", true),
       real("stage.compress.wall_vmax", "m/s", "0.5", 0.0, 1e3, "piston: speed limit of the wall (sets impact speeds)", true),
-      real("stage.compress.affine_speed", "m/s", "0.1", 0.0, 1e3, "affine: top speed limit once powders touch (rate = speed / H x pressure error)", true),
-      real("stage.compress.rate_max", "1/s", "100.0", 0.0, 1e6, "affine: compression rate while no powders touch", true),
+      real("stage.compress.affine_speed", "m/s", "0.1", 0.0, 1e3, "affine, isotropic: top (and side) speed limit once powders touch (rate = speed / H x pressure error)", true),
+      real("stage.compress.rate_max", "1/s", "100.0", 0.0, 1e6, "affine, isotropic: compression rate while no powders touch", true),
       flag("stage.compress.friction", "true", "friction (material.mu) on during this stage"),
       choice("stage.compress.rest_criterion", "\"motion\"", {"motion", "energy"},
              "at rest: powders and wall stop moving over a check window, or kinetic energy below rest_ke"),

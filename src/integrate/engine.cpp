@@ -183,6 +183,18 @@ std::vector<std::pair<std::int64_t, std::int64_t>> Engine::touching_pairs() cons
   return out;
 }
 
+std::array<double, 3> Engine::contact_virial() const {
+  if (set.kernel != KernelKind::Fast) return ref_.virial;
+  // Pairs not touching carry zero force.
+  return deterministic_sum<3>(cl_.size(), [&](std::size_t k, std::array<double, 3>& acc) {
+    const std::size_t a = cl_.i[k], b = cl_.j[k];
+    const double dx = p.x[b] + cl_.imx[k] * box.lx() - p.x[a], dy = p.y[b] + cl_.imy[k] * box.ly() - p.y[a];
+    acc[0] -= dx * cl_.fx[k];  // cl_.fx: force on i
+    acc[1] -= dy * cl_.fy[k];
+    acc[2] -= dx * cl_.fy[k];
+  });
+}
+
 std::vector<std::uint32_t> Engine::contact_counts() const {
   std::vector<std::uint32_t> c(p.size(), 0);
   for (std::size_t k = 0; k < cl_.size(); ++k)

@@ -1,6 +1,7 @@
 #pragma once
 // The DEM engine: particles, contacts, walls and the gray rigid layer advanced by
 // velocity Verlet. Forces at the half-step velocities (standard DEM practice).
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -72,6 +73,9 @@ class Engine {
   void refresh_groups();
   // Pairs of ids touching now (lo, hi), sorted.
   std::vector<std::pair<std::int64_t, std::int64_t>> touching_pairs() const;
+  // Contact virial sum over pairs of l (x) F (l = r_j - r_i, F the force on j) at the
+  // positions of the last force pass: {xx, yy, xy} [N m]. Stress sigma = -W / area.
+  std::array<double, 3> contact_virial() const;
   // Per powder: number of touching contacts (by slot).
   std::vector<std::uint32_t> contact_counts() const;
 

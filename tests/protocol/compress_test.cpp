@@ -1,8 +1,11 @@
 // The compression stage (Fig. 2 (1)): the motion rest criterion sees rest through the
 // chatter of the velocity branch rule; the affine mode remaps every powder uniformly and
-// drives the wall force to P_e; the stage continues exactly from a mid-stage checkpoint.
+// drives the wall force to P_e; the isotropic mode also shrinks the width, drives both
+// pressures to P_e and closes a hexagonal grid into a crystal; the stage continues exactly
+// from a mid-stage checkpoint.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -111,8 +114,81 @@ TEST(Compress, AffineReachesPePressureAndRest) {
   EXPECT_LT(phi, 0.92);
 }
 
+TEST(Compress, IsotropicRemapIsUniformInBothDirectionsBeforeContact) {
+  InProcess r("iso_uniform", {"stage.compress.mode=\"isotropic\""});
+  auto& e = r.x->engine();
+  const double H0 = e.walls.back().y - e.walls.front().y, L0 = e.box.lx(), x0 = e.box.xlo;
+  std::vector<double> u0(e.p.size()), v0(e.p.size());
+  for (std::size_t i = 0; i < e.p.size(); ++i) {
+    u0[e.p.id[i]] = (e.p.x[i] - x0) / L0;
+    v0[e.p.id[i]] = e.p.y[i] / H0;
+  }
+  ASSERT_EQ(r.x->run(1000), 0);
+  ASSERT_EQ(e.touching, 0u);
+  const double shrink = std::pow(1.0 - 100.0 * e.set.dt, 1000);  // rate_max in both directions
+  const double H = e.walls.back().y - e.walls.front().y, L = e.box.lx();
+  EXPECT_NEAR(H / H0, shrink, 1e-12);
+  EXPECT_NEAR(L / L0, shrink, 1e-12);
+  EXPECT_EQ(e.box.xlo, x0);
+  for (std::size_t i = 0; i < e.p.size(); ++i) {
+    // Positions wrap at list rebuilds: compare modulo the width.
+    const double u = (e.p.x[i] - x0) / L - u0[e.p.id[i]];
+    EXPECT_NEAR(u - std::nearbyint(u), 0.0, 1e-12);
+    EXPECT_NEAR(e.p.y[i] / H, v0[e.p.id[i]], 1e-12);
+  }
+}
+
+TEST(Compress, IsotropicBringsBothPressuresToPe) {
+  InProcess r("iso_rest", {"stage.compress.mode=\"isotropic\""});
+  auto& e = r.x->engine();
+  const double L0 = e.box.lx();
+  ASSERT_EQ(r.x->run(), 0);
+  const auto log = slurp(r.dir / "log.txt");
+  ASSERT_NE(log.find("stage compress ended: at rest"), std::string::npos) << log;
+  ASSERT_NE(log.find("mean P_xx"), std::string::npos) << log;
+  const double H = e.walls.back().y - e.walls.front().y, L = e.box.lx();
+  EXPECT_LT(L, 0.97 * L0);  // the width shrank
+  const auto w = e.contact_virial();
+  EXPECT_NEAR(w[0] / (L * H * 25.0), 1.0, 0.2);
+  EXPECT_NEAR(wall_force_over_pe(*r.x), 1.0, 0.2);
+}
+
+TEST(Compress, IsotropicClosesAHexagonalGridIntoACrystal) {
+  // Equal discs on a hexagonal grid at 1.1 diameters: compressed in both directions the
+  // gaps close to touching, so the width falls to about 1/1.1 of the grid's and nearly
+  // every powder has six contacts. (The affine mode keeps the horizontal gaps open.)
+  const std::vector<std::string> hex = {"sample.lattice=\"hex\"", "sample.delta=0.0", "contact.chi=0.0",
+                                        "stage.compress.adhesion=false"};
+  auto with = [&](const char* mode) {
+    auto s = hex;
+    s.push_back(std::string("stage.compress.mode=\"") + mode + "\"");
+    return s;
+  };
+  auto six = [](Experiment& x) {
+    const auto c = x.engine().contact_counts();
+    return static_cast<double>(std::count(c.begin(), c.end(), 6u)) / static_cast<double>(c.size());
+  };
+  InProcess iso("iso_hex", with("isotropic"));
+  const double L0 = iso.x->engine().box.lx();
+  ASSERT_EQ(iso.x->run(), 0);
+  EXPECT_NEAR(iso.x->engine().box.lx() / L0, 1.0 / 1.1, 0.01);
+  InProcess aff("affine_hex", with("affine"));
+  ASSERT_EQ(aff.x->run(), 0);
+  EXPECT_EQ(aff.x->engine().box.lx(), L0);
+  EXPECT_GT(six(*iso.x), 0.75);  // 0.875 measured, the affine compression 0
+  // Two measures of the vertical load agree: the contact virial's P_yy and the wall's
+  // force per width (within the packing's residual vibration, a few per cent here).
+  const auto& e = iso.x->engine();
+  const auto w = e.contact_virial();
+  const double H = e.walls.back().y - e.walls.front().y, L = e.box.lx();
+  const double wall = e.walls.back().contact_force / L;
+  EXPECT_NEAR(w[1] / (L * H), wall, 0.15 * wall);
+  EXPECT_NEAR(w[0] / (L * H), 25.0, 0.15 * 25.0);  // and P_xx is P_e
+  EXPECT_LT(six(*aff.x), 0.2);
+}
+
 TEST(Compress, ContinuesExactlyFromAMidStageCheckpoint) {
-  for (const char* mode : {"piston", "affine"}) {
+  for (const char* mode : {"piston", "affine", "isotropic"}) {
     const std::string m = std::string("stage.compress.mode=\"") + mode + "\"";
     InProcess full(std::string("full_") + mode, {m});
     ASSERT_EQ(full.x->run(), 0);
@@ -139,5 +215,6 @@ TEST(Compress, ContinuesExactlyFromAMidStageCheckpoint) {
     EXPECT_EQ(a.x, b.x) << mode;
     EXPECT_EQ(a.y, b.y) << mode;
     EXPECT_EQ(a.vy, b.vy) << mode;
+    EXPECT_EQ(full.x->engine().box.xhi, x.engine().box.xhi) << mode;
   }
 }
