@@ -168,6 +168,86 @@ TEST(Experiment, StagesOnASmallSample) {
   EXPECT_TRUE(fs::exists(r.dir / "snapshots.pvd"));
 }
 
+double last_strain(const Table& t, const std::string& stage) {
+  double s = 0;
+  for (const auto& row : t.rows)
+    if (row[t.col("stage")] == stage) s = std::stod(row[t.col("strain")]);
+  return s;
+}
+
+TEST(Experiment, RampedGrayVelocityChangesAtTheSetRate) {
+  // ramp_strain: a change of the gray's velocity by V_e takes n = ramp_strain H / (V_e dt)
+  // steps, in the relaxation's turns and from the relaxation's -V_e to the fracture's +V_e.
+  const double V = 0.16, ramp = 0.004;
+  const auto r = run_in_process("ramp", small_case,
+                                {"stage.relax.ramp_strain=" + std::to_string(ramp),
+                                 "stage.fracture.ramp_strain=" + std::to_string(ramp), "stage.relax.cycles=0.5"});
+  const auto log = slurp(r.dir / "log.txt");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(take strain 0\.004 \((\d+) steps\))"))) << log;
+  const double n = std::stod(m[1]);
+  EXPECT_NE(log.find("reached from -0.16 m/s"), std::string::npos) << log;
+  const auto t = read_csv(r.dir / "timeseries.csv");
+  const auto cs = t.col("stage"), cdx = t.col("gray_dx"), ct = t.col("time"), cstrain = t.col("strain");
+  for (const char* stage : {"relax", "fracture"}) {
+    std::vector<double> v;  // mean velocity over each 100-step interval
+    double smax = -1;
+    for (std::size_t k = 1; k < t.rows.size(); ++k) {
+      const auto &a = t.rows[k - 1], &b = t.rows[k];
+      if (a[cs] != stage || b[cs] != stage) continue;
+      v.push_back((std::stod(b[cdx]) - std::stod(a[cdx])) / (std::stod(b[ct]) - std::stod(a[ct])));
+      smax = std::max(smax, std::stod(b[cstrain]));
+    }
+    ASSERT_GT(v.size(), 20u) << stage;
+    double worst = 0;
+    for (std::size_t k = 1; k < v.size(); ++k) worst = std::max(worst, std::fabs(v[k] - v[k - 1]));
+    // At once, one interval would jump by 2 V_e; ramped, at most V_e per n steps. (The
+    // fracture measures its own height, within a few per cent of the relaxation's.)
+    EXPECT_LT(worst, 1.1 * V * 100.0 / n) << stage;
+    EXPECT_GT(worst, 0.8 * V * 100.0 / n) << stage;
+    EXPECT_NEAR(v.back(), std::string(stage) == "relax" ? -V : V, 1e-6) << stage;
+    if (std::string(stage) == "relax") {
+      // Each turn starts its stopping distance early: the gray stops at gamma_0 and the
+      // half cycle ends back at 0.
+      EXPECT_NEAR(smax, 2.35e-2, 0.01 * 2.35e-2);
+      EXPECT_NEAR(last_strain(t, "relax"), 0.0, 0.02 * 2.35e-2);  // the last row: up to 100 steps early
+    }
+  }
+}
+
+TEST(Experiment, RampedRelaxationContinuesExactlyFromAMidStageCheckpoint) {
+  // The ramped turns follow the path travelled, which the checkpoint keeps.
+  const std::vector<std::string> sets = {"stage.relax.ramp_strain=0.004", "stage.fracture.ramp_strain=0.004",
+                                         "output.checkpoint_every=1000"};
+  const auto full = run_in_process("ramp_full", small_case, sets);
+  std::smatch m;
+  const auto log = slurp(full.dir / "log.txt");
+  ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(stage compress ended: .* after (\d+) steps)"))) << log;
+  const std::int64_t compress = std::stoll(m[1]);
+  ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(stage relax ended: .* after (\d+) steps)"))) << log;
+  const std::int64_t relax = std::stoll(m[1]);
+  ::Run cut{parse_config(small_case, "case.toml", "."), scratch("ramp_cut")};
+  for (const auto& s : sets) apply_override(cut.ps, s);
+  {
+    Log l((cut.dir / "log.txt").string(), true);
+    Experiment x(cut.ps, cut.dir.string(), l);
+    ASSERT_EQ(x.run(compress + relax / 2 + 500), 0);  // stops in the relaxation, past a checkpoint
+    ASSERT_FALSE(x.finished());
+  }
+  Log l((cut.dir / "log2.txt").string(), true);
+  Experiment x = Experiment::resume(cut.ps, cut.dir.string(), l);
+  ASSERT_GT(x.engine().step_count, compress);
+  ASSERT_EQ(x.run(), 0);
+  EXPECT_EQ(slurp(full.dir / "timeseries.csv"), slurp(cut.dir / "timeseries.csv"));
+  std::string a, b;  // the end snapshots: positions and velocities to 17 digits
+  for (const auto& e : fs::directory_iterator(full.dir / "snapshots"))
+    if (e.path().filename().string().rfind("end_fracture", 0) == 0 && e.path().extension() == ".dump") a = slurp(e.path());
+  for (const auto& e : fs::directory_iterator(cut.dir / "snapshots"))
+    if (e.path().filename().string().rfind("end_fracture", 0) == 0 && e.path().extension() == ".dump") b = slurp(e.path());
+  ASSERT_FALSE(a.empty());
+  EXPECT_TRUE(a == b) << "final state differs after a stop and resume in the ramped relaxation";
+}
+
 TEST(Experiment, FractureEndsByTheShearDropCriterion) {
   // drop_fraction close to 1: the first window below 0.99 of the peak held over a tiny
   // strain ends the stage by the fracture criterion, well before the strain limit.

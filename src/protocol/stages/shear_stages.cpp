@@ -19,27 +19,70 @@ void begin_shear(StageContext& x, const StageConfig& sc) {
   x.e.rigid.free_y = true;
 }
 
+namespace {
+// A change of the gray's velocity by V_e takes t_r = ramp_strain H / V_e (0: at once). At
+// once, it sends a shear wave of stress rho c dV down the sample, doubled where it meets
+// the fixed black layer.
+double ramp_steps(const StageContext& x, const StageConfig& sc) {
+  return sc.real("ramp_strain") * x.st.height / (sc.real("velocity") * x.e.set.dt);
+}
+double slew(const StageContext& x, const StageConfig& sc, double target) {
+  const double n = ramp_steps(x, sc);
+  if (n <= 0) return target;
+  const double dv = sc.real("velocity") / n, v = x.e.rigid.vx;
+  return std::clamp(target, v - dv, v + dv);
+}
+}  // namespace
+
 void RelaxStage::begin(StageContext& x, const StageConfig& sc) {
   begin_shear(x, sc);
   const double V = sc.real("velocity"), A = sc.real("gamma0") * x.st.height;
-  x.st.stage_total = static_cast<std::int64_t>(std::llround(sc.real("cycles") * 4.0 * A / (V * x.e.set.dt)));
+  // Ramped, each turn takes 2 t_r instead of no time, and the stage ends on the path.
+  const double turns = std::ceil(2.0 * sc.real("cycles") - 0.5);
+  x.st.stage_total = static_cast<std::int64_t>(
+      std::llround(sc.real("cycles") * 4.0 * A / (V * x.e.set.dt) + std::max(0.0, turns) * ramp_steps(x, sc)));
+  path_ = 0.0;
   x.log.info("stage relax: triangle wave at V_e = {:g} m/s to strain +-{:g} (+-{:.4g} m of H = {:.4g} m), {:g} cycles "
-             "= {} steps, P_0 = {:g} N/m",
-             V, sc.real("gamma0"), A, x.st.height, sc.real("cycles"), x.st.stage_total, sc.real("pressure"));
+             "= {} steps, P_0 = {:g} N/m{}",
+             V, sc.real("gamma0"), A, x.st.height, sc.real("cycles"), x.st.stage_total, sc.real("pressure"),
+             sc.real("ramp_strain") > 0
+                 ? fmt::format("; velocity changes of V_e take strain {:g} ({:.0f} steps), each turn stops at the corner", sc.real("ramp_strain"),
+                               ramp_steps(x, sc))
+                 : "");
 }
 
 void RelaxStage::before_step(StageContext& x, const StageConfig& sc) {
-  // Triangle wave in displacement: +V to +A, -V to -A, +V back to 0, per cycle.
+  // Triangle wave in displacement: +V to +A, -V to -A, +V back to 0, per cycle, read at
+  // the path travelled so far (4A per cycle).
   const double V = sc.real("velocity"), A = sc.real("gamma0") * x.st.height;
-  const double s = std::fmod(static_cast<double>(x.st.stage_step) * V * x.e.set.dt, 4.0 * A);
-  x.e.rigid.vx = (s < A || s >= 3.0 * A) ? V : -V;
+  const double n = ramp_steps(x, sc);
+  if (n <= 0) {  // at once: the path is V dt per step
+    const double s = std::fmod(static_cast<double>(x.st.stage_step) * V * x.e.set.dt, 4.0 * A);
+    x.e.rigid.vx = (s < A || s >= 3.0 * A) ? V : -V;
+    return;
+  }
+  // Ramped: each turn starts its stopping distance V t_r / 2 before the corner, so the
+  // gray stops at +-A and the legs keep their length.
+  if (path_ < 0) path_ = static_cast<double>(x.st.stage_step) * V * x.e.set.dt;  // from a format-4 checkpoint
+  const double s = std::fmod(path_ + 0.5 * V * n * x.e.set.dt, 4.0 * A);
+  x.e.rigid.vx = slew(x, sc, (s < A || s >= 3.0 * A) ? V : -V);
 }
 
+void RelaxStage::after_step(StageContext& x, const StageConfig&) { path_ += std::fabs(x.e.rigid.vx) * x.e.set.dt; }
+
 bool RelaxStage::done(StageContext& x, const StageConfig& sc, std::string& reason) {
-  if (x.st.stage_step < x.st.stage_total) return false;
+  if (ramp_steps(x, sc) > 0) {
+    if (path_ < sc.real("cycles") * 4.0 * sc.real("gamma0") * x.st.height) return false;
+  } else if (x.st.stage_step < x.st.stage_total) {
+    return false;
+  }
   reason = fmt::format("{:g} cycles done", sc.real("cycles"));
   return true;
 }
+
+void RelaxStage::save(BinaryWriter& w) const { w.put(path_); }
+
+void RelaxStage::load(BinaryReader& r, std::uint32_t version) { path_ = version >= 5 ? r.get<double>() : -1.0; }
 
 void RelaxStage::end(StageContext& x, const StageConfig&) {
   // S_f (eq. 4) over the whole sample: V = width x height of the packing.
@@ -84,10 +127,14 @@ void FractureStage::begin(StageContext& x, const StageConfig& sc) {
   x.st.peak_strain = x.st.fractured_strain = x.st.saturated_strain = -1.0;
   x.st.stage_total = static_cast<std::int64_t>(std::llround(sc.real("max_strain") * x.st.height / (V * x.e.set.dt)));
   const std::string end = sc.text("end");
-  x.log.info("stage fracture: V_e = {:g} m/s, P_1 = {:g} N/m, H = {:.4g} m, {} initial contacts; fractured when the "
-             "shear force stays below {:g} of its peak over strain {:g}; saturated when the crack powders grow by at "
+  x.log.info("stage fracture: V_e = {:g} m/s{}, P_1 = {:g} N/m, H = {:.4g} m, {} initial contacts; fractured when "
+             "the shear force stays below {:g} of its peak over strain {:g}; saturated when the crack powders grow by at "
              "most {:g} over strain {:g} (counted every {:g}); stops {}{}at strain {:g}",
-             V, sc.real("pressure"), x.st.height, x.st.initial.size(), sc.real("drop_fraction"),
+             V,
+             sc.real("ramp_strain") > 0
+                 ? fmt::format(" reached from {:g} m/s at V_e per strain {:g}", x.e.rigid.vx, sc.real("ramp_strain"))
+                 : "",
+             sc.real("pressure"), x.st.height, x.st.initial.size(), sc.real("drop_fraction"),
              sc.real("hold_strain"), sc.real("saturation_growth"), sc.real("saturation_strain"),
              sc.real("saturation_every"),
              end == "drop" ? "when fractured, or " : end == "saturation" ? "when saturated, or "
@@ -95,7 +142,9 @@ void FractureStage::begin(StageContext& x, const StageConfig& sc) {
              end == "strain" ? "only " : "", sc.real("max_strain"));
 }
 
-void FractureStage::before_step(StageContext& x, const StageConfig& sc) { x.e.rigid.vx = sc.real("velocity"); }
+void FractureStage::before_step(StageContext& x, const StageConfig& sc) {
+  x.e.rigid.vx = slew(x, sc, sc.real("velocity"));
+}
 
 void FractureStage::after_step(StageContext& x, const StageConfig& sc) {
   if (x.st.stage_step % steps_per(x, sc, sc.real("saturation_every")) == 0) count_cracks(x, sc);

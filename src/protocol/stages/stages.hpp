@@ -56,9 +56,15 @@ class RelaxStage : public Stage {
  public:
   void begin(StageContext& x, const StageConfig& sc) override;
   void before_step(StageContext& x, const StageConfig& sc) override;
+  void after_step(StageContext& x, const StageConfig& sc) override;
   bool done(StageContext& x, const StageConfig& sc, std::string& reason) override;
   void end(StageContext& x, const StageConfig& sc) override;
   std::string progress(const StageContext& x) const override;
+  void save(BinaryWriter& w) const override;
+  void load(BinaryReader& r, std::uint32_t version) override;
+
+ private:
+  double path_ = 0.0;  // gray's path length so far, sum of |v_x| dt [m] (< 0: not known yet)
 };
 
 // Fig. 2 (3): the gray layer slides at V_e under P_1 until the material is fractured.
