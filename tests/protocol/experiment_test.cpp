@@ -215,9 +215,40 @@ TEST(Experiment, RampedGrayVelocityChangesAtTheSetRate) {
   }
 }
 
+TEST(Experiment, PressureRampsFromTheLoadBefore) {
+  // pressure_ramp: the gray's pressure goes linearly from the load before the stage (the
+  // compression's P_e = 25, then P_0 = 100) to the stage's (P_0, then P_1 = 10) over n steps.
+  ::Run r{parse_config(small_case, "case.toml", "."), scratch("pressure_ramp")};
+  apply_override(r.ps, "stage.relax.pressure_ramp=0.004");
+  apply_override(r.ps, "stage.fracture.pressure_ramp=0.004");
+  Log l((r.dir / "log.txt").string(), true);
+  Experiment x(r.ps, r.dir.string(), l);
+  ASSERT_EQ(x.run(-1, true), 0);  // compression
+  const auto ramp_n = [&](const char* stage) {
+    std::smatch m;
+    const auto log = slurp(r.dir / "log.txt");
+    const std::regex re(std::string("stage ") + stage + R"(: .* over strain 0\.004 \((\d+) steps\) to )");
+    EXPECT_TRUE(std::regex_search(log, m, re)) << log;
+    return m.empty() ? 1.0 : std::stod(m[1]);
+  };
+  ASSERT_EQ(x.run(300), 0);  // the relaxation's steps 0..299
+  const double nr = ramp_n("relax");
+  ASSERT_GT(nr, 300.0);
+  EXPECT_NEAR(x.engine().rigid.pressure, 25.0 + 75.0 * 299.0 / nr, 75.0 * 300.0 / (nr * nr));  // n printed rounded
+  ASSERT_EQ(x.run(-1, true), 0);  // the rest of the relaxation: at P_0
+  EXPECT_EQ(x.engine().rigid.pressure, 100.0);
+  ASSERT_EQ(x.run(300), 0);
+  const double nf = ramp_n("fracture");
+  EXPECT_NEAR(x.engine().rigid.pressure, 100.0 - 90.0 * 299.0 / nf, 90.0 * 300.0 / (nf * nf));
+  ASSERT_EQ(x.run(), 0);
+  EXPECT_EQ(x.engine().rigid.pressure, 10.0);
+}
+
 TEST(Experiment, RampedRelaxationContinuesExactlyFromAMidStageCheckpoint) {
-  // The ramped turns follow the path travelled, which the checkpoint keeps.
+  // The ramped turns follow the path travelled, and the pressure ramps start from the
+  // load before the stage: the checkpoint keeps both.
   const std::vector<std::string> sets = {"stage.relax.ramp_strain=0.004", "stage.fracture.ramp_strain=0.004",
+                                         "stage.relax.pressure_ramp=0.004", "stage.fracture.pressure_ramp=0.004",
                                          "output.checkpoint_every=1000"};
   const auto full = run_in_process("ramp_full", small_case, sets);
   std::smatch m;

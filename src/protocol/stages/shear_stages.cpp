@@ -11,12 +11,16 @@
 
 namespace crumble {
 
-void begin_shear(StageContext& x, const StageConfig& sc) {
+double begin_shear(StageContext& x, const StageConfig& sc) {
+  // The load on the top before: the gray's pressure, or the compression's top wall.
+  const double before = x.st.layers ? x.e.rigid.pressure
+                                    : (x.e.walls.empty() ? sc.real("pressure") : x.e.walls.back().pressure);
   if (!x.st.layers) x.pick_layers();
   x.st.height = x.sample_height();
   x.st.x0 = x.e.rigid.x_disp;
   x.e.rigid.pressure = sc.real("pressure");
   x.e.rigid.free_y = true;
+  return before;
 }
 
 namespace {
@@ -25,6 +29,18 @@ namespace {
 // the fixed black layer.
 double ramp_steps(const StageContext& x, const StageConfig& sc) {
   return sc.real("ramp_strain") * x.st.height / (sc.real("velocity") * x.e.set.dt);
+}
+// The gray's pressure goes from the load before the stage to this stage's over
+// pressure_ramp of strain at V_e (0: at once, a step that sends a pressure wave down the
+// sample, doubled where it meets the fixed black layer: tensile when the load drops).
+double pressure_ramp_steps(const StageContext& x, const StageConfig& sc) {
+  return sc.real("pressure_ramp") * x.st.height / (sc.real("velocity") * x.e.set.dt);
+}
+void ramp_pressure(StageContext& x, const StageConfig& sc, double from) {
+  const double P = sc.real("pressure");
+  const double n = pressure_ramp_steps(x, sc);
+  if (n <= 0) return;
+  x.e.rigid.pressure = from + (P - from) * std::min(1.0, static_cast<double>(x.st.stage_step) / n);
 }
 double slew(const StageContext& x, const StageConfig& sc, double target) {
   const double n = ramp_steps(x, sc);
@@ -35,7 +51,7 @@ double slew(const StageContext& x, const StageConfig& sc, double target) {
 }  // namespace
 
 void RelaxStage::begin(StageContext& x, const StageConfig& sc) {
-  begin_shear(x, sc);
+  p_from_ = begin_shear(x, sc);
   const double V = sc.real("velocity"), A = sc.real("gamma0") * x.st.height;
   // Ramped, each turn takes 2 t_r instead of no time, and the stage ends on the path.
   const double turns = std::ceil(2.0 * sc.real("cycles") - 0.5);
@@ -43,8 +59,13 @@ void RelaxStage::begin(StageContext& x, const StageConfig& sc) {
       std::llround(sc.real("cycles") * 4.0 * A / (V * x.e.set.dt) + std::max(0.0, turns) * ramp_steps(x, sc)));
   path_ = 0.0;
   x.log.info("stage relax: triangle wave at V_e = {:g} m/s to strain +-{:g} (+-{:.4g} m of H = {:.4g} m), {:g} cycles "
-             "= {} steps, P_0 = {:g} N/m{}",
-             V, sc.real("gamma0"), A, x.st.height, sc.real("cycles"), x.st.stage_total, sc.real("pressure"),
+             "= {} steps, P_0 = {}{:g} N/m{}",
+             V, sc.real("gamma0"), A, x.st.height, sc.real("cycles"), x.st.stage_total,
+             sc.real("pressure_ramp") > 0
+                 ? fmt::format("{:g} N/m over strain {:g} ({:.0f} steps) to ", p_from_, sc.real("pressure_ramp"),
+                               pressure_ramp_steps(x, sc))
+                 : "",
+             sc.real("pressure"),
              sc.real("ramp_strain") > 0
                  ? fmt::format("; velocity changes of V_e take strain {:g} ({:.0f} steps), each turn stops at the corner", sc.real("ramp_strain"),
                                ramp_steps(x, sc))
@@ -55,6 +76,7 @@ void RelaxStage::before_step(StageContext& x, const StageConfig& sc) {
   // Triangle wave in displacement: +V to +A, -V to -A, +V back to 0, per cycle, read at
   // the path travelled so far (4A per cycle).
   const double V = sc.real("velocity"), A = sc.real("gamma0") * x.st.height;
+  ramp_pressure(x, sc, p_from_);
   const double n = ramp_steps(x, sc);
   if (n <= 0) {  // at once: the path is V dt per step
     const double s = std::fmod(static_cast<double>(x.st.stage_step) * V * x.e.set.dt, 4.0 * A);
@@ -80,9 +102,15 @@ bool RelaxStage::done(StageContext& x, const StageConfig& sc, std::string& reaso
   return true;
 }
 
-void RelaxStage::save(BinaryWriter& w) const { w.put(path_); }
+void RelaxStage::save(BinaryWriter& w) const {
+  w.put(path_);
+  w.put(p_from_);
+}
 
-void RelaxStage::load(BinaryReader& r, std::uint32_t version) { path_ = version >= 5 ? r.get<double>() : -1.0; }
+void RelaxStage::load(BinaryReader& r, std::uint32_t version) {
+  path_ = version >= 5 ? r.get<double>() : -1.0;
+  p_from_ = version >= 5 ? r.get<double>() : 0.0;  // format 4 had no pressure ramp
+}
 
 void RelaxStage::end(StageContext& x, const StageConfig&) {
   // S_f (eq. 4) over the whole sample: V = width x height of the packing.
@@ -117,7 +145,7 @@ std::int64_t saturation_window(const StageConfig& sc) {
 }  // namespace
 
 void FractureStage::begin(StageContext& x, const StageConfig& sc) {
-  begin_shear(x, sc);
+  p_from_ = begin_shear(x, sc);
   const double V = sc.real("velocity");
   x.st.initial = x.e.touching_pairs();
   peak_ = win_sum_ = 0.0;
@@ -127,12 +155,16 @@ void FractureStage::begin(StageContext& x, const StageConfig& sc) {
   x.st.peak_strain = x.st.fractured_strain = x.st.saturated_strain = -1.0;
   x.st.stage_total = static_cast<std::int64_t>(std::llround(sc.real("max_strain") * x.st.height / (V * x.e.set.dt)));
   const std::string end = sc.text("end");
-  x.log.info("stage fracture: V_e = {:g} m/s{}, P_1 = {:g} N/m, H = {:.4g} m, {} initial contacts; fractured when "
+  x.log.info("stage fracture: V_e = {:g} m/s{}, P_1 = {}{:g} N/m, H = {:.4g} m, {} initial contacts; fractured when "
              "the shear force stays below {:g} of its peak over strain {:g}; saturated when the crack powders grow by at "
              "most {:g} over strain {:g} (counted every {:g}); stops {}{}at strain {:g}",
              V,
              sc.real("ramp_strain") > 0
                  ? fmt::format(" reached from {:g} m/s at V_e per strain {:g}", x.e.rigid.vx, sc.real("ramp_strain"))
+                 : "",
+             sc.real("pressure_ramp") > 0
+                 ? fmt::format("{:g} N/m over strain {:g} ({:.0f} steps) to ", p_from_, sc.real("pressure_ramp"),
+                               pressure_ramp_steps(x, sc))
                  : "",
              sc.real("pressure"), x.st.height, x.st.initial.size(), sc.real("drop_fraction"),
              sc.real("hold_strain"), sc.real("saturation_growth"), sc.real("saturation_strain"),
@@ -143,6 +175,7 @@ void FractureStage::begin(StageContext& x, const StageConfig& sc) {
 }
 
 void FractureStage::before_step(StageContext& x, const StageConfig& sc) {
+  ramp_pressure(x, sc, p_from_);
   x.e.rigid.vx = slew(x, sc, sc.real("velocity"));
 }
 
@@ -220,6 +253,7 @@ void FractureStage::save(BinaryWriter& w) const {
   w.put(below_since_);
   w.put_vec(counts_);
   w.put(saturated_growth_);
+  w.put(p_from_);
 }
 
 void FractureStage::load(BinaryReader& r, std::uint32_t version) {
@@ -233,6 +267,7 @@ void FractureStage::load(BinaryReader& r, std::uint32_t version) {
     r.get_vec(counts_);
     saturated_growth_ = r.get<double>();
   }
+  p_from_ = version >= 5 ? r.get<double>() : 0.0;  // format 4 had no pressure ramp
 }
 
 }  // namespace crumble

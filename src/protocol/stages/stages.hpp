@@ -48,8 +48,9 @@ class CompressStage : public Stage {
   double wall_speed_ = -1.0;
 };
 
-// Gray layer sheared under a pressure: what relaxation and fracture share.
-void begin_shear(StageContext& x, const StageConfig& sc);
+// Gray layer sheared under a pressure: what relaxation and fracture share. Returns the
+// load on the top before the stage (the gray's pressure, or the compression wall's).
+double begin_shear(StageContext& x, const StageConfig& sc);
 
 // Fig. 2 (2): triangle wave of the gray layer at V_e to strain +-gamma_0 under P_0.
 class RelaxStage : public Stage {
@@ -65,6 +66,7 @@ class RelaxStage : public Stage {
 
  private:
   double path_ = 0.0;  // gray's path length so far, sum of |v_x| dt [m] (< 0: not known yet)
+  double p_from_ = 0.0;  // load on the top before the stage [N/m] (pressure_ramp)
 };
 
 // Fig. 2 (3): the gray layer slides at V_e under P_1 until the material is fractured.
@@ -87,6 +89,7 @@ class FractureStage : public Stage {
   // (stage step, kept crack powders) every saturation_every of strain; the growth at saturation.
   std::vector<std::pair<std::int64_t, double>> counts_;
   double saturated_growth_ = 0.0;
+  double p_from_ = 0.0;  // load on the top before the stage [N/m] (pressure_ramp)
   void count_cracks(StageContext& x, const StageConfig& sc);
 };
 
