@@ -6,7 +6,9 @@ Usage: /usr/bin/python3 tools/compare_report.py NAME=DIR [NAME=DIR ...] [--out F
 
 Each DIR holds runs named chiC_deltaD_seedS/ (a sweep's output directory); only the
 screening's points chi in {1, 3, 5} x Delta in {0, 1, 3} are read, so a full sweep can
-stand beside a 27-run comparison point. Last, what each set costs: the mean steps and
+stand beside a 27-run comparison point. Then where the cracks are: the share of the crack
+powders in the lowest and the highest tenth of the sample per Delta, over chi and seeds
+(failure along a boundary layer). Last, what each set costs: the mean steps and
 simulated time of each stage over its runs.
 """
 import argparse
@@ -44,6 +46,18 @@ def main(argv=None):
             cells.append(" / ".join(ms(vals(runs, c, d, k)) for k in
                                     ("fractal_dimension", "free_area_fraction", "six_contact_fraction", "crack_powders")))
         L.append(f"| {c:g} | {d:g} | " + " | ".join(cells) + " |")
+    # Where the cracks are: lowest / highest tenth, pooled over chi and seeds per Delta.
+    deltas = sorted({d for _, d in POINTS})
+    L += ["", "| set | " + " | ".join(f"Delta {d:g}: bottom / top tenth" for d in deltas) + " |",
+          "| --- | " + " | ".join("---" for _ in deltas) + " |"]
+    for name, runs in data.items():
+        chis = sorted({c for c, _ in runs})
+        cells = []
+        for d in deltas:
+            b = [x for c in chis for x in vals(runs, c, d, "crack_bottom_fraction")]
+            t = [x for c in chis for x in vals(runs, c, d, "crack_top_fraction")]
+            cells.append(f"{ms(b)} / {ms(t)}")
+        L.append(f"| {name} | " + " | ".join(cells) + " |")
     # What each set costs: steps and simulated time of each stage (summary.json stages[]).
     types = []
     for runs in data.values():

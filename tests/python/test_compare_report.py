@@ -19,6 +19,7 @@ def make_set(root, df3):
                 df = {0: 1.0 + 0.2 * (seed - 1), 1: 1.3, 3: df3 + 0.2 * (seed - 1.5), 2: 9.0}[delta]
                 j = {"fractal_dimension": df, "free_area_fraction": 0.1, "six_contact_fraction": 0.5,
                      "crack_powders": 100 * chi + seed, "fragments_min_cluster": 1,
+                     "crack_bottom_fraction": 0.1 * seed if delta == 3 else 0.5, "crack_top_fraction": 0.0,
                      "stages": [{"type": "compress", "steps": 1000 * seed, "sim_time": 0.001 * seed},
                                 {"type": "fracture", "steps": 500, "sim_time": 0.002}]}
                 with open(os.path.join(d, "summary.json"), "w") as f:
@@ -41,6 +42,8 @@ def test_two_sets_side_by_side(tmp_path):
     assert row["one"][7] == "502 ± 0.55"  # chi 5 cracks: 501, 502 at three Delta values (mean 501.5)
     assert "| 1 | 3 | 1.8 ± 0.14 / 0.1 ± 0 / 0.5 ± 0 / " in out  # per point: chi 1, Delta 3 of set one
     assert "9" not in row["one"][3]  # Delta 2 never read
+    # where the cracks are: Delta 3 pools 0.1 and 0.2 over chi 1 and 5 (mean 0.15)
+    assert "| one | 0.5 ± 0 / 0 ± 0 | 0.5 ± 0 / 0 ± 0 | 0.15 ± 0.058 / 0 ± 0 |" in out
     # stage costs over the 12 runs read (seeds 1 and 2 alternate): compress 1500 +- 522 steps
     cost = [l for l in out.splitlines() if l.startswith("| set | compress")]
     assert cost == ["| set | compress: steps / simulated s | fracture: steps / simulated s |"]
