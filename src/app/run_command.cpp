@@ -104,6 +104,31 @@ void check_branch(const ParamSet& was, const ParamSet& now, std::size_t first_op
   }
 }
 
+// --from: the values of the stages still to run (and analysis.*) that the run keeps from
+// its source's config where this build's defaults differ, e.g. an older run's
+// stage.relax.cycles; "" if none. A --from run keeps its source's config silently otherwise.
+std::string kept_from_source(const ParamSet& now, std::size_t first_open, const std::vector<std::string>& sets) {
+  auto set_here = [&](const std::string& key) {
+    for (const auto& s : sets)
+      if (s.rfind(key + "=", 0) == 0) return true;
+    return false;
+  };
+  std::string toml;
+  for (const auto& st : now.stages) toml += fmt::format("[[stage]]\ntype = \"{}\"\n", st.type);
+  const ParamSet def = parse_config(toml, "defaults", ".");
+  std::vector<std::string> out;
+  auto differs = [&](const std::string& key, const ParamValue& v, const ParamValue& d) {
+    if (v != d) out.push_back(fmt::format("{} = {} (default {})", key, to_toml_literal(v), to_toml_literal(d)));
+  };
+  for (const auto& [k, v] : now.values)
+    if (k.rfind("analysis.", 0) == 0 && def.values.count(k) && !set_here(k)) differs(k, v, def.values.at(k));
+  for (std::size_t s = first_open; s < now.stages.size() && s < def.stages.size(); ++s)
+    for (const auto& [k, v] : now.stages[s].values)
+      if (const auto key = "stage." + now.stages[s].type + "." + k; def.stages[s].values.count(k) && !set_here(key))
+        differs(key, v, def.stages[s].values.at(k));
+  return out.empty() ? std::string() : fmt::format("{}", fmt::join(out, ", "));
+}
+
 // The new run directory of --from: the checkpoint as its checkpoint.bin, and the rows
 // and snapshots the source run had written up to it (the resume cuts the rows after it).
 void seed_branch(const fs::path& src, const std::string& from, const fs::path& out,
@@ -129,6 +154,7 @@ int run_command(const RunOptions& o) {
   ParamSet ps, from_ps;
   std::string checkpoint;
   std::int32_t branch_step = 0;  // --from: the stage index the checkpoint is in
+  std::size_t first_open = 0;    // --from: the first stage still to run from its start
   std::vector<std::pair<double, std::string>> snapshots;
   try {
     if (o.previous && !resuming) throw ConfigError("--previous goes with --resume DIR");
@@ -148,7 +174,8 @@ int run_command(const RunOptions& o) {
       Log quiet;
       quiet.quiet = true;
       const auto x = Experiment::load(from_ps, src.string(), fs::path(o.from).filename().string(), quiet);
-      check_branch(from_ps, ps, static_cast<std::size_t>(x.state().stage + (x.state().begun ? 1 : 0)), o.from);
+      first_open = static_cast<std::size_t>(x.state().stage + (x.state().begun ? 1 : 0));
+      check_branch(from_ps, ps, first_open, o.from);
       branch_step = x.state().stage;
       snapshots = x.snapshots();
       if (fs::exists(out) && !fs::is_empty(out) && !o.force)
@@ -187,6 +214,8 @@ int run_command(const RunOptions& o) {
     if (branching) {
       log.info("branched from {} (stage {} of {}; its log holds what came before){}{}", o.from, branch_step + 1,
                ps.stages.size(), o.sets.empty() ? "" : "; changed: ", fmt::join(o.sets, ", "));
+      if (const auto kept = kept_from_source(ps, first_open, o.sets); !kept.empty())
+        log.info("kept from the source's config, where this build's defaults differ: {}", kept);
       auto x = Experiment::resume(ps, out, log);
       rc = x.run();
     } else if (resuming) {

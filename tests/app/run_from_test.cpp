@@ -144,3 +144,28 @@ TEST(RunFrom, RefusesWhatWouldChangeTheCheckpointsPast) {
   const auto ok = sh("run" + from + " --threads 1 --set analysis.min_cluster=3 --set output.timeseries_every=500");
   EXPECT_EQ(ok.code, 0) << ok.out;
 }
+
+TEST(RunFrom, NamesTheSourceValuesThatDifferFromTheDefaults) {
+  // A --from run keeps its source's config: the log names the values of the stages still
+  // to run that differ from this build's defaults, except those --set changes.
+  const auto& src = source();
+  const auto d = crumble::test::scratch_dir("crumble_from", "kept");
+  const auto r = sh("run --from " + (src / "checkpoint_end_compress.bin").string() + " --out " + (d / "a").string() +
+                    " --threads 1 --set stage.fracture.max_strain=0.03");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto log = slurp(d / "a" / "log.txt");
+  const auto at = log.find("kept from the source's config, where this build's defaults differ: ");
+  ASSERT_NE(at, std::string::npos) << log;
+  const auto line = log.substr(at, log.find('\n', at) - at);
+  EXPECT_NE(line.find("stage.relax.gamma0 = 0.01 (default 0.0235)"), std::string::npos) << line;
+  EXPECT_NE(line.find("stage.fracture.end = \"strain\" (default \"drop_or_saturation\")"), std::string::npos) << line;
+  EXPECT_EQ(line.find("max_strain"), std::string::npos) << line;  // changed by --set
+  EXPECT_EQ(line.find("cycles"), std::string::npos) << line;      // 0.5, the default
+  // From the relaxation's end, the relaxation is past: only the fracture's values.
+  const auto q = sh("run --from " + (src / "checkpoint_end_relax.bin").string() + " --out " + (d / "b").string() +
+                    " --threads 1");
+  ASSERT_EQ(q.code, 0) << q.out;
+  const auto logb = slurp(d / "b" / "log.txt");
+  EXPECT_EQ(logb.find("stage.relax."), std::string::npos) << logb;
+  EXPECT_NE(logb.find("stage.fracture.max_strain = 0.04 (default 0.3)"), std::string::npos) << logb;
+}
