@@ -19,6 +19,7 @@
 
 #include <fmt/format.h>
 
+#include "core/reduce.hpp"
 #include "io/binary_stream.hpp"
 #include "protocol/stages/stages.hpp"
 
@@ -102,10 +103,14 @@ void CompressStage::before_step(StageContext& x, const StageConfig& sc) {
     pxx_ = pxx_over_pe(x);
     rate_x_ = (touch ? sc.real("affine_speed") / L : sc.real("rate_max")) * std::clamp(1.0 - pxx_, -1.0, 1.0);
     const double sxr = 1.0 - rate_x_ * e.set.dt;
-    for (std::size_t i = 0; i < p.size(); ++i) p.x[i] = xlo + (p.x[i] - xlo) * sxr;
+    const std::size_t n = p.size();
+#pragma omp parallel for schedule(static) if (n > parallel_min)
+    for (std::size_t i = 0; i < n; ++i) p.x[i] = xlo + (p.x[i] - xlo) * sxr;
     e.box.xhi = xlo + L * sxr;
   }
-  for (std::size_t i = 0; i < p.size(); ++i)
+  const std::size_t n = p.size();
+#pragma omp parallel for schedule(static) if (n > parallel_min)
+  for (std::size_t i = 0; i < n; ++i)
     if (p.group_of(i) == Group::Free) p.y[i] = ylo + (p.y[i] - ylo) * s;
   hi.vy = -rate_ * (hi.y - ylo);  // for the wall contact's damping
   hi.y = ylo + (hi.y - ylo) * s;
