@@ -78,14 +78,17 @@ std::string pick_checkpoint(const ParamSet& ps, const std::string& dir, bool pre
 // --from: the parameters that made the checkpoint stay as they were; only those of the
 // stages still to run (from first_open on), analysis.* and output.* may change. Throws
 // ConfigError naming the first key that would change the checkpoint's past.
-void check_branch(const ParamSet& was, const ParamSet& now, std::size_t first_open, const std::string& from) {
+void check_branch(const ParamSet& was, const ParamSet& now, std::size_t first_open, bool layers_picked,
+                  const std::string& from) {
   std::string open;
   for (std::size_t k = first_open; k < now.stages.size(); ++k) open += (open.empty() ? "" : ", ") + now.stages[k].type;
-  const std::string allowed = fmt::format("with --from only stage.* of the stages still to run ({}), analysis.* and "
-                                          "output.* can change",
-                                          open.empty() ? "none" : open);
+  const std::string allowed = fmt::format("with --from only stage.* of the stages still to run ({}), analysis.*, "
+                                          "output.*{} can change",
+                                          open.empty() ? "none" : open,
+                                          layers_picked ? "" : " and boundary.* (the layers are not picked yet)");
   for (const auto& [k, v] : now.values) {
     if (k.rfind("analysis.", 0) == 0 || k.rfind("output.", 0) == 0) continue;
+    if (!layers_picked && k.rfind("boundary.", 0) == 0) continue;
     const auto it = was.values.find(k);
     if (it == was.values.end() || it->second != v)
       throw ConfigError(fmt::format("--from {}: '{}' would change how the checkpoint was made; {}", from, k, allowed));
@@ -175,7 +178,7 @@ int run_command(const RunOptions& o) {
       quiet.quiet = true;
       const auto x = Experiment::load(from_ps, src.string(), fs::path(o.from).filename().string(), quiet);
       first_open = static_cast<std::size_t>(x.state().stage + (x.state().begun ? 1 : 0));
-      check_branch(from_ps, ps, first_open, o.from);
+      check_branch(from_ps, ps, first_open, x.state().layers, o.from);
       branch_step = x.state().stage;
       snapshots = x.snapshots();
       if (fs::exists(out) && !fs::is_empty(out) && !o.force)

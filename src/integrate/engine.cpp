@@ -156,6 +156,18 @@ void Engine::set_contact(const ContactParams& c) {
   }
 }
 
+void Engine::mirror_y(double lo, double hi) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.y[i] = lo + hi - p.y[i];
+    p.vy[i] = -p.vy[i];
+    p.omega[i] = -p.omega[i];
+    p.fy[i] = -p.fy[i];  // the last force pass's, which the next half kick uses
+    p.torque[i] = -p.torque[i];
+  }
+  for (auto& ds : cl_.ds) ds = -ds;
+  for (auto& [key, h] : ref_.history) h.ds = -h.ds;
+}
+
 void Engine::sum_rigid_mass() {
   rigid.mass = 0.0;
   has_rigid = false;

@@ -67,6 +67,10 @@ class Engine {
   std::array<double, 2> momentum() const;
   // Wraps particle positions into the box (positions drift out between rebuilds).
   void wrap_positions();
+  // Reflects the powders y -> lo + hi - y: vy, spins, the forces' y and torques change
+  // sign, and so do the tangential springs (the tangent t turns into -t). Call before a
+  // rebuild.
+  void mirror_y(double lo, double hi);
   // Changes the contact parameters mid-run (e.g. adhesion off); per-pair constants follow.
   void set_contact(const ContactParams& c);
   // After changing groups: rigid mass, pair lists and the rigid body's force sums.

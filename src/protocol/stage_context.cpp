@@ -27,6 +27,13 @@ double StageContext::strain() const { return st.height > 0 ? (e.rigid.x_disp - s
 
 void StageContext::pick_layers() {
   auto& p = e.p;
+  if (ps.flag("boundary.mirror")) {
+    // A reflection between the compression's walls (or the box).
+    const double lo = e.walls.size() >= 2 ? e.walls.front().y : e.box.ylo;
+    const double hi = e.walls.size() >= 2 ? e.walls.back().y : e.box.yhi;
+    e.mirror_y(lo, hi);
+    log.info("boundary.mirror: the sample turned upside down between y = {:.5g} and {:.5g} m", lo, hi);
+  }
   const double t = ps.real("boundary.layer") * mean_diameter();
   const auto [mn, mx] = std::minmax_element(p.y.begin(), p.y.end());
   const double ylo = *mn, yhi = *mx;

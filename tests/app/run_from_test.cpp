@@ -169,3 +169,16 @@ TEST(RunFrom, NamesTheSourceValuesThatDifferFromTheDefaults) {
   EXPECT_EQ(logb.find("stage.relax."), std::string::npos) << logb;
   EXPECT_NE(logb.find("stage.fracture.max_strain = 0.04 (default 0.3)"), std::string::npos) << logb;
 }
+
+TEST(RunFrom, BoundaryKeysChangeOnlyBeforeTheLayersArePicked) {
+  const auto& src = source();
+  const auto d = crumble::test::scratch_dir("crumble_from", "boundary");
+  const auto r = sh("run --from " + (src / "checkpoint_end_compress.bin").string() + " --out " + (d / "a").string() +
+                    " --threads 1 --set boundary.mirror=true");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(slurp(d / "a" / "log.txt").find("boundary.mirror: the sample turned upside down"), std::string::npos);
+  const auto q = sh("run --from " + (src / "checkpoint_end_relax.bin").string() + " --out " + (d / "b").string() +
+                    " --threads 1 --set boundary.mirror=true");
+  EXPECT_EQ(q.code, 2) << q.out;
+  EXPECT_NE(q.out.find("'boundary.mirror' would change how the checkpoint was made"), std::string::npos) << q.out;
+}
