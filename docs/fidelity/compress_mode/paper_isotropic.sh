@@ -14,3 +14,7 @@ run() { # name delta seed
 run isotropic_delta3_seed2 3.0 2
 run isotropic_delta1.4_seed2 1.4 2
 run isotropic_delta0_seed1 0.0 1
+# Second seeds (run as two lanes of runs/paper/iso_seeds.sh on 2026-12-14):
+run isotropic_delta3_seed1 3.0 1
+run isotropic_delta1.4_seed1 1.4 1
+run isotropic_delta0_seed2 0.0 2
