@@ -121,6 +121,7 @@ std::vector<ParamSpec> make_table() {
       real("stage.relax.cycles", "-", "0.5", 0.0, 1e6, "number of triangle-wave cycles (not in the paper; 0.5: docs/fidelity.md)"),
       flag("stage.relax.adhesion", "true", "adhesion on during this stage"),
       real("stage.relax.ramp_strain", "-", "0.0", 0.0, 1.0, "a change of the gray's velocity by V_e takes this much strain at V_e (0: at once; not in the paper)"),
+      flag("stage.relax.hold_height", "false", "diagnostic: the gray layer held at its height (no vertical motion, so P_0 does not act)"),
       real("stage.relax.pressure_ramp", "-", "0.0", 0.0, 1.0, "the top load goes from the compression's P_e to P_0 over this much strain at V_e (0: at once; not in the paper)"),
       // stage 4: fracture by steady shear under P_1 (Fig. 2 (3))
       real("stage.fracture.velocity", "m/s", "0.16", 0.0, 1e3, "V_e, gray speed (Table 2)", true),
@@ -136,6 +137,7 @@ std::vector<ParamSpec> make_table() {
       integer("stage.fracture.window", "steps", "2000", 1, 1e9, "shear force averaged over windows of N steps"),
       flag("stage.fracture.adhesion", "true", "adhesion on during this stage"),
       real("stage.fracture.ramp_strain", "-", "0.0", 0.0, 1.0, "the gray's velocity reaches V_e from its relaxation value at V_e per this much strain (0: at once; not in the paper)"),
+      flag("stage.fracture.hold_height", "false", "diagnostic: the gray layer held at its height (no vertical motion, so P_1 does not act)"),
       real("stage.fracture.pressure_ramp", "-", "0.0", 0.0, 1.0, "the gray's pressure goes from P_0 to P_1 over this much strain at V_e (0: at once; not in the paper)"),
   };
   return t;

@@ -279,6 +279,26 @@ TEST(Experiment, RampedRelaxationContinuesExactlyFromAMidStageCheckpoint) {
   EXPECT_TRUE(a == b) << "final state differs after a stop and resume in the ramped relaxation";
 }
 
+TEST(Experiment, HoldHeightKeepsTheGrayLayerAtItsHeight) {
+  // hold_height (diagnostic): the gray layer does not move in y during that stage, and
+  // moves again, under P_1, in the next.
+  const auto r = run_in_process("hold", small_case, {"stage.relax.hold_height=true"});
+  const auto t = read_csv(r.dir / "timeseries.csv");
+  const auto cs = t.col("stage"), cdy = t.col("gray_dy");
+  std::size_t relax = 0;
+  double fracture_max = 0;
+  for (const auto& row : t.rows) {
+    if (row[cs] == "relax") {
+      ++relax;
+      EXPECT_EQ(std::stod(row[cdy]), 0.0);
+    }
+    if (row[cs] == "fracture") fracture_max = std::max(fracture_max, std::fabs(std::stod(row[cdy])));
+  }
+  EXPECT_GT(relax, 10u);
+  EXPECT_GT(fracture_max, 0.0);  // free again: the load drops from the relaxation's to P_1
+  EXPECT_NE(slurp(r.dir / "log.txt").find("stage relax: the gray layer held at its height"), std::string::npos);
+}
+
 TEST(Experiment, FractureEndsByTheShearDropCriterion) {
   // drop_fraction close to 1: the first window below 0.99 of the peak held over a tiny
   // strain ends the stage by the fracture criterion, well before the strain limit.

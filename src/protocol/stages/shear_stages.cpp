@@ -19,7 +19,11 @@ double begin_shear(StageContext& x, const StageConfig& sc) {
   x.st.height = x.sample_height();
   x.st.x0 = x.e.rigid.x_disp;
   x.e.rigid.pressure = sc.real("pressure");
-  x.e.rigid.free_y = true;
+  x.e.rigid.free_y = !sc.flag("hold_height");
+  if (!x.e.rigid.free_y) {
+    x.e.rigid.vy = 0.0;
+    x.log.info("stage {}: the gray layer held at its height (hold_height)", sc.type);
+  }
   return before;
 }
 
