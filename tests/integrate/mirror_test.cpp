@@ -1,6 +1,7 @@
-// Reflection symmetry of the contact law and of Engine::mirror_y (boundary.mirror): a
+// Symmetries of the engine. Reflection (Engine::mirror_y, boundary.mirror): a
 // packing reflected in y evolves as the reflection of the packing (x, vx the same; y
 // reflected; vy and spins reversed), with friction, adhesion and tangential history.
+// Galilean: a uniform extra velocity changes no relative motion.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -50,4 +51,39 @@ TEST(Mirror, AReflectedPackingEvolvesAsTheReflection) {
     off = std::max(off, std::fabs(c.p.vy[i] + d.p.vy[j]) / 0.2);
   }
   EXPECT_GT(off, 1e-6);
+}
+
+TEST(Galilean, AUniformVelocityChangesNothingRelative) {
+  // Contact forces depend on relative motion only: the same packing with every powder
+  // given a uniform extra velocity U evolves the same, shifted by U t (periodic box, so
+  // no layer or wall sees the frame).
+  Engine a;
+  random_packing(a, 10, 10, 1e-4, 0.05, 0.2, 12, true, 2.0, 0.02);
+  a.cp = paper_contact(2.0, 0.3, 0.3, 0.5);
+  a.set.dt = 2e-9;
+  a.set.skin = 2e-5;
+  a.init();
+  a.run(300);
+  Engine b = a;
+  const double ux = 2.0, uy = -0.5;  // a few skins in the run
+  for (std::size_t i = 0; i < b.p.size(); ++i) {
+    b.p.vx[i] += ux;
+    b.p.vy[i] += uy;
+  }
+  const double t0 = a.time;
+  a.run(6000);
+  b.run(6000);
+  const double t = a.time - t0, lx = a.box.lx(), ly = a.box.ly();
+  ASSERT_GT(b.rebuilds, a.rebuilds);  // b moved across its skin more often
+  double worst = 0;
+  for (std::size_t i = 0; i < a.p.size(); ++i) {
+    std::size_t j = 0;
+    while (b.p.id[j] != a.p.id[i]) ++j;
+    double dx = b.p.x[j] - ux * t - a.p.x[i], dy = b.p.y[j] - uy * t - a.p.y[i];
+    dx -= lx * std::nearbyint(dx / lx);
+    dy -= ly * std::nearbyint(dy / ly);
+    worst = std::max({worst, std::fabs(dx) / 1e-4, std::fabs(dy) / 1e-4, std::fabs(b.p.vx[j] - ux - a.p.vx[i]) / 0.2,
+                      std::fabs(b.p.vy[j] - uy - a.p.vy[i]) / 0.2, std::fabs(b.p.omega[j] - a.p.omega[i]) * 1e-4 / 0.2});
+  }
+  EXPECT_LT(worst, 1e-9);
 }
