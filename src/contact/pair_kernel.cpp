@@ -204,6 +204,7 @@ std::size_t pair_forces_gather(Particles& p, const Box& box, ContactList& cl, co
     kq.h = kick->h;
     kq.vx_r = kick->vx_rigid;
     kq.vy_r = kick->vy_rigid;
+    kq.vx_f = kick->vx_fixed;
     kq.G = p.group.data();
     kq.FX = p.fx.data();
     kq.FY = p.fy.data();

@@ -30,6 +30,7 @@ void gather_forces(Particles& p, const ContactList& cl);
 struct HalfKick {
   double h;
   double vx_rigid, vy_rigid;  // velocity given to Group::Rigid powders
+  double vx_fixed = 0.0;      // x velocity given to Group::Fixed powders
 };
 
 // pair_forces + gather_forces (+ the half kick when kick != nullptr) in one parallel

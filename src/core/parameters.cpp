@@ -45,6 +45,7 @@ std::vector<ParamSpec> make_table() {
              "initial grid: hexagonal (odd rows shifted half a pitch; docs/fidelity.md) or square; no contacts either way"),
       real("sample.jitter", "-", "0.02", 0.0, 0.45, "random x,y offset, fraction of the pitch (breaks straight columns)"),
       real("boundary.layer", "-", "2.0", 0.0, 100.0, "black/gray layer thickness in mean diameters", true),
+      flag("boundary.split_drive", "false", "diagnostic: both layers driven, black at -v/2 and gray at +v/2 (the same relative shear v; strain from the relative displacement)"),
       flag("boundary.mirror", "false", "diagnostic: turn the compressed sample upside down before the layers are picked (the black layer gets its top)"),
       // box
       {"box.x", ParamKind::Range, "m", "[0.0, 0.0]", -inf, inf, {}, "x extent [lo, hi], periodic (grid cases: computed)"},

@@ -467,7 +467,7 @@ void Engine::kick(double h) {
   const double vy_r = has_rigid && rigid.free_y ? rigid.vy : 0.0;
   const KickDrift q{h,       0.0,     vx_r,    vy_r,    0.0,     p.group.data(), p.fx.data(), p.fy.data(),
                     p.torque.data(), p.inv_mass.data(), p.inv_inertia.data(), nullptr, nullptr, nullptr,
-                    p.vx.data(), p.vy.data(), p.omega.data(), nullptr, nullptr, nullptr};
+                    p.vx.data(), p.vy.data(), p.omega.data(), nullptr, nullptr, nullptr, fixed_vx};
   kick_all<false>(q, n);
   kick_walls(h);
 }
@@ -517,7 +517,8 @@ bool Engine::kick_drift(double h) {
                     p.omega.data(),
                     p.x.data(),
                     p.y.data(),
-                    cl_.packed.data()};
+                    cl_.packed.data(),
+                    fixed_vx};
   const int over = kick_all<true>(q, n);
   for (auto& w : walls) {
     if (!w.movable) continue;
@@ -555,7 +556,7 @@ void Engine::fused_forces_kick(double h) {
   // layer's velocity needs the sum of its forces, so its powders get it afterwards.
   wall_forces(&wall_hits_);
   const bool free_y = has_rigid && rigid.free_y;
-  const HalfKick hk{h, rigid.vx, 0.0};
+  const HalfKick hk{h, rigid.vx, 0.0, fixed_vx};
   touching = pair_forces_gather(p, box, cl_, cp, set.dt, true, &hk, true);
   for (const auto& [i, f] : wall_hits_) {
     p.fy[i] += f;

@@ -42,6 +42,9 @@ class Engine {
   std::vector<FlatWall> walls;
   RigidLayer rigid;
   bool has_rigid = false;
+  // x velocity of the Group::Fixed powders, 0 but for boundary.split_drive (set by the
+  // stage before every step; not state).
+  double fixed_vx = 0.0;
 
   double time = 0.0;
   std::int64_t step_count = 0;

@@ -19,6 +19,7 @@ struct KickDrift {
   const double *FX, *FY, *T, *IM, *II, *X0, *Y0, *R;
   double *VX, *VY, *W, *X, *Y;
   PackedParticle* P;
+  double vx_f = 0.0;  // Group::Fixed x velocity (0 but for boundary.split_drive)
 };
 
 // Engine::kick's arithmetic for the powders [i0, i1); with Drift also the drift, the
@@ -57,7 +58,7 @@ template <bool Drift, bool Full>
   const V8d vx = ld(q.VX) + q.h * ld(q.FX) * im;
   const V8d vy = ld(q.VY) + q.h * ld(q.FY) * im;
   const V8d w = ld(q.W) + q.h * ld(q.T) * ld(q.II);
-  const V8d vx1 = select(free, vx, select(rig, V8d(q.vx_r), zero));
+  const V8d vx1 = select(free, vx, select(rig, V8d(q.vx_r), V8d(q.vx_f)));
   const V8d vy1 = select(free, vy, select(rig, V8d(q.vy_r), zero));
   const V8d w1 = select(free, w, zero);
   st(q.VX, vx1);
@@ -116,7 +117,7 @@ template <bool Drift>
     const double vx = q.VX[i] + q.h * q.FX[i] * q.IM[i];
     const double vy = q.VY[i] + q.h * q.FY[i] * q.IM[i];
     const double w = q.W[i] + q.h * q.T[i] * q.II[i];
-    const double vx1 = free ? vx : (rig ? q.vx_r : 0.0);
+    const double vx1 = free ? vx : (rig ? q.vx_r : q.vx_f);
     const double vy1 = free ? vy : (rig ? q.vy_r : 0.0);
     q.VX[i] = vx1;
     q.VY[i] = vy1;

@@ -23,7 +23,12 @@ double StageContext::sample_height() const {
   return hi - lo;
 }
 
-double StageContext::strain() const { return st.height > 0 ? (e.rigid.x_disp - st.x0) / st.height : 0.0; }
+double StageContext::strain() const {
+  // boundary.split_drive: the black layer moves as the gray's negative, so the relative
+  // displacement is twice the gray's.
+  const double rel = (ps.flag("boundary.split_drive") ? 2.0 : 1.0) * (e.rigid.x_disp - st.x0);
+  return st.height > 0 ? rel / st.height : 0.0;
+}
 
 void StageContext::pick_layers() {
   auto& p = e.p;

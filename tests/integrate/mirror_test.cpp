@@ -87,3 +87,35 @@ TEST(Galilean, AUniformVelocityChangesNothingRelative) {
   }
   EXPECT_LT(worst, 1e-9);
 }
+
+TEST(Galilean, FixedPowdersMoveAtTheFixedVelocity) {
+  // Engine::fixed_vx (boundary.split_drive): Group::Fixed powders move at it in x, not in
+  // y, and keep no spin, under any force; 0 keeps them where they are.
+  Engine e;
+  random_packing(e, 6, 6, 1e-4, 0.05, 0.2, 13, true, 2.0, 0.02);
+  e.cp = paper_contact(2.0, 0.3, 0.3, 0.5);
+  e.set.dt = 2e-9;
+  e.set.skin = 2e-5;
+  for (std::size_t i = 0; i < 6; ++i) e.p.group[i] = static_cast<std::uint8_t>(Group::Fixed);
+  e.init();
+  std::vector<double> x0(e.p.size()), y0(e.p.size());
+  for (std::size_t i = 0; i < e.p.size(); ++i) {
+    x0[e.p.id[i]] = e.p.x[i];
+    y0[e.p.id[i]] = e.p.y[i];
+  }
+  e.fixed_vx = -0.08;
+  e.run(500);
+  const double lx = e.box.lx();
+  std::size_t fixed = 0;
+  for (std::size_t i = 0; i < e.p.size(); ++i) {
+    if (e.p.group_of(i) != Group::Fixed) continue;
+    ++fixed;
+    double dx = e.p.x[i] - x0[e.p.id[i]];
+    dx -= lx * std::nearbyint(dx / lx);
+    EXPECT_NEAR(dx, -0.08 * 500 * 2e-9, 1e-15);
+    EXPECT_EQ(e.p.y[i], y0[e.p.id[i]]);
+    EXPECT_EQ(e.p.vx[i], -0.08);
+    EXPECT_EQ(e.p.omega[i], 0.0);
+  }
+  EXPECT_EQ(fixed, 6u);
+}

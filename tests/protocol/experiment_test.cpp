@@ -299,6 +299,29 @@ TEST(Experiment, HoldHeightKeepsTheGrayLayerAtItsHeight) {
   EXPECT_NE(slurp(r.dir / "log.txt").find("stage relax: the gray layer held at its height"), std::string::npos);
 }
 
+TEST(Experiment, SplitDriveMovesBothLayersAtHalfTheRelativeSpeed) {
+  // boundary.split_drive (diagnostic): black at -v/2, gray at +v/2; the strain is the
+  // relative displacement over the height, so the triangle wave still reaches gamma_0
+  // while the gray itself goes half as far.
+  const auto one = run_in_process("split_off", small_case);
+  const auto two = run_in_process("split_on", small_case, {"boundary.split_drive=true"});
+  auto peak = [](const fs::path& dir, double& strain, double& dx) {
+    const auto t = read_csv(dir / "timeseries.csv");
+    strain = dx = 0;
+    for (const auto& row : t.rows)
+      if (row[t.col("stage")] == "relax" && std::stod(row[t.col("strain")]) > strain) {
+        strain = std::stod(row[t.col("strain")]);
+        dx = std::stod(row[t.col("gray_dx")]);
+      }
+  };
+  double s1, d1, s2, d2;
+  peak(one.dir, s1, d1);
+  peak(two.dir, s2, d2);
+  EXPECT_NEAR(s1, 2.35e-2, 0.02 * 2.35e-2);
+  EXPECT_NEAR(s2, 2.35e-2, 0.02 * 2.35e-2);
+  EXPECT_NEAR(d2 / s2, 0.5 * d1 / s1, 0.01 * d1 / s1);  // gray displacement per strain: half
+}
+
 TEST(Experiment, FractureEndsByTheShearDropCriterion) {
   // drop_fraction close to 1: the first window below 0.99 of the peak held over a tiny
   // strain ends the stage by the fracture criterion, well before the strain limit.

@@ -46,10 +46,20 @@ void ramp_pressure(StageContext& x, const StageConfig& sc, double from) {
   if (n <= 0) return;
   x.e.rigid.pressure = from + (P - from) * std::min(1.0, static_cast<double>(x.st.stage_step) / n);
 }
+// The gray's velocity relative to the black layer, and setting it: the gray alone, or
+// (boundary.split_drive) both layers at +-v/2, the black always the gray's negative.
+double relative_vx(const StageContext& x) {
+  return x.ps.flag("boundary.split_drive") ? 2.0 * x.e.rigid.vx : x.e.rigid.vx;
+}
+void drive(StageContext& x, double v) {
+  const bool split = x.ps.flag("boundary.split_drive");
+  x.e.rigid.vx = split ? 0.5 * v : v;
+  x.e.fixed_vx = split ? -0.5 * v : 0.0;
+}
 double slew(const StageContext& x, const StageConfig& sc, double target) {
   const double n = ramp_steps(x, sc);
   if (n <= 0) return target;
-  const double dv = sc.real("velocity") / n, v = x.e.rigid.vx;
+  const double dv = sc.real("velocity") / n, v = relative_vx(x);
   return std::clamp(target, v - dv, v + dv);
 }
 }  // namespace
@@ -84,17 +94,17 @@ void RelaxStage::before_step(StageContext& x, const StageConfig& sc) {
   const double n = ramp_steps(x, sc);
   if (n <= 0) {  // at once: the path is V dt per step
     const double s = std::fmod(static_cast<double>(x.st.stage_step) * V * x.e.set.dt, 4.0 * A);
-    x.e.rigid.vx = (s < A || s >= 3.0 * A) ? V : -V;
+    drive(x, (s < A || s >= 3.0 * A) ? V : -V);
     return;
   }
   // Ramped: each turn starts its stopping distance V t_r / 2 before the corner, so the
   // gray stops at +-A and the legs keep their length.
   if (path_ < 0) path_ = static_cast<double>(x.st.stage_step) * V * x.e.set.dt;  // from a format-4 checkpoint
   const double s = std::fmod(path_ + 0.5 * V * n * x.e.set.dt, 4.0 * A);
-  x.e.rigid.vx = slew(x, sc, (s < A || s >= 3.0 * A) ? V : -V);
+  drive(x, slew(x, sc, (s < A || s >= 3.0 * A) ? V : -V));
 }
 
-void RelaxStage::after_step(StageContext& x, const StageConfig&) { path_ += std::fabs(x.e.rigid.vx) * x.e.set.dt; }
+void RelaxStage::after_step(StageContext& x, const StageConfig&) { path_ += std::fabs(relative_vx(x)) * x.e.set.dt; }
 
 bool RelaxStage::done(StageContext& x, const StageConfig& sc, std::string& reason) {
   if (ramp_steps(x, sc) > 0) {
@@ -164,7 +174,7 @@ void FractureStage::begin(StageContext& x, const StageConfig& sc) {
              "most {:g} over strain {:g} (counted every {:g}); stops {}{}at strain {:g}",
              V,
              sc.real("ramp_strain") > 0
-                 ? fmt::format(" reached from {:g} m/s at V_e per strain {:g}", x.e.rigid.vx, sc.real("ramp_strain"))
+                 ? fmt::format(" reached from {:g} m/s at V_e per strain {:g}", relative_vx(x), sc.real("ramp_strain"))
                  : "",
              sc.real("pressure_ramp") > 0
                  ? fmt::format("{:g} N/m over strain {:g} ({:.0f} steps) to ", p_from_, sc.real("pressure_ramp"),
@@ -180,7 +190,7 @@ void FractureStage::begin(StageContext& x, const StageConfig& sc) {
 
 void FractureStage::before_step(StageContext& x, const StageConfig& sc) {
   ramp_pressure(x, sc, p_from_);
-  x.e.rigid.vx = slew(x, sc, sc.real("velocity"));
+  drive(x, slew(x, sc, sc.real("velocity")));
 }
 
 void FractureStage::after_step(StageContext& x, const StageConfig& sc) {
