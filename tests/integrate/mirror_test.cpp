@@ -85,7 +85,7 @@ TEST(Galilean, AUniformVelocityChangesNothingRelative) {
     worst = std::max({worst, std::fabs(dx) / 1e-4, std::fabs(dy) / 1e-4, std::fabs(b.p.vx[j] - ux - a.p.vx[i]) / 0.2,
                       std::fabs(b.p.vy[j] - uy - a.p.vy[i]) / 0.2, std::fabs(b.p.omega[j] - a.p.omega[i]) * 1e-4 / 0.2});
   }
-  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worst, 1e-8);  // 8e-11 measured: round-off grown over 6000 steps
 }
 
 TEST(Galilean, FixedPowdersMoveAtTheFixedVelocity) {

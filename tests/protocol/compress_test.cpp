@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
 #include "io/config.hpp"
 #include "io/log.hpp"
@@ -146,11 +147,14 @@ TEST(Compress, IsotropicBringsBothPressuresToPe) {
   const auto log = slurp(r.dir / "log.txt");
   ASSERT_NE(log.find("stage compress ended: at rest"), std::string::npos) << log;
   ASSERT_NE(log.find("mean P_xx"), std::string::npos) << log;
-  const double H = e.walls.back().y - e.walls.front().y, L = e.box.lx();
-  EXPECT_LT(L, 0.97 * L0);  // the width shrank
-  const auto w = e.contact_virial();
-  EXPECT_NEAR(w[0] / (L * H * 25.0), 1.0, 0.2);
-  EXPECT_NEAR(wall_force_over_pe(*r.x), 1.0, 0.2);
+  EXPECT_LT(e.box.lx(), 0.97 * L0);  // the width shrank
+  // The captured contacts chatter (velocity rule, chi = 2): single steps swing by tens of
+  // per cent, so the window means the criterion used are the measure.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(mean wall force ([0-9.]+) of P_e, mean P_xx ([0-9.]+) of P_e)")))
+      << log;
+  EXPECT_NEAR(std::stod(m[1]), 1.0, 0.05);
+  EXPECT_NEAR(std::stod(m[2]), 1.0, 0.05);
 }
 
 TEST(Compress, IsotropicClosesAHexagonalGridIntoACrystal) {
