@@ -11,12 +11,19 @@
 using namespace crumble;
 using namespace crumble::test;
 
+namespace {
+// An adhesive, frictional n x n packing with random velocities (not yet initialised).
+void adhesive_packing(Engine& e, int n, unsigned seed, bool periodic_y) {
+  random_packing(e, n, n, 1e-4, 0.05, 0.2, seed, periodic_y, 2.0, 0.02);
+  e.cp = paper_contact(2.0, 0.3, 0.3, 0.5);
+  e.set.dt = 2e-9;
+  e.set.skin = 2e-5;
+}
+}  // namespace
+
 TEST(Mirror, AReflectedPackingEvolvesAsTheReflection) {
   Engine a;
-  random_packing(a, 10, 10, 1e-4, 0.05, 0.2, 11, false, 2.0, 0.02);
-  a.cp = paper_contact(2.0, 0.3, 0.3, 0.5);
-  a.set.dt = 2e-9;
-  a.set.skin = 2e-5;
+  adhesive_packing(a, 10, 11, false);
   a.init();
   a.run(300);  // contacts with tangential history
   ASSERT_GT(a.touching, 30u);
@@ -58,10 +65,7 @@ TEST(Galilean, AUniformVelocityChangesNothingRelative) {
   // given a uniform extra velocity U evolves the same, shifted by U t (periodic box, so
   // no layer or wall sees the frame).
   Engine a;
-  random_packing(a, 10, 10, 1e-4, 0.05, 0.2, 12, true, 2.0, 0.02);
-  a.cp = paper_contact(2.0, 0.3, 0.3, 0.5);
-  a.set.dt = 2e-9;
-  a.set.skin = 2e-5;
+  adhesive_packing(a, 10, 12, true);
   a.init();
   a.run(300);
   Engine b = a;
@@ -92,10 +96,7 @@ TEST(Galilean, FixedPowdersMoveAtTheFixedVelocity) {
   // Engine::fixed_vx (boundary.split_drive): Group::Fixed powders move at it in x, not in
   // y, and keep no spin, under any force; 0 keeps them where they are.
   Engine e;
-  random_packing(e, 6, 6, 1e-4, 0.05, 0.2, 13, true, 2.0, 0.02);
-  e.cp = paper_contact(2.0, 0.3, 0.3, 0.5);
-  e.set.dt = 2e-9;
-  e.set.skin = 2e-5;
+  adhesive_packing(e, 6, 13, true);
   for (std::size_t i = 0; i < 6; ++i) e.p.group[i] = static_cast<std::uint8_t>(Group::Fixed);
   e.init();
   std::vector<double> x0(e.p.size()), y0(e.p.size());
