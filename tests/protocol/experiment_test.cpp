@@ -87,6 +87,15 @@ Table read_csv(const fs::path& p) {
 
 using crumble::test::slurp;
 
+// The text of a run's end-of-fracture LAMMPS dump ("" if none).
+std::string end_fracture_dump(const fs::path& run) {
+  std::string text;
+  for (const auto& e : fs::directory_iterator(run / "snapshots"))
+    if (e.path().filename().string().rfind("end_fracture", 0) == 0 && e.path().extension() == ".dump")
+      text = slurp(e.path());
+  return text;
+}
+
 struct Run {
   ParamSet ps;
   fs::path dir;
@@ -270,11 +279,7 @@ TEST(Experiment, RampedRelaxationContinuesExactlyFromAMidStageCheckpoint) {
   ASSERT_GT(x.engine().step_count, compress);
   ASSERT_EQ(x.run(), 0);
   EXPECT_EQ(slurp(full.dir / "timeseries.csv"), slurp(cut.dir / "timeseries.csv"));
-  std::string a, b;  // the end snapshots: positions and velocities to 17 digits
-  for (const auto& e : fs::directory_iterator(full.dir / "snapshots"))
-    if (e.path().filename().string().rfind("end_fracture", 0) == 0 && e.path().extension() == ".dump") a = slurp(e.path());
-  for (const auto& e : fs::directory_iterator(cut.dir / "snapshots"))
-    if (e.path().filename().string().rfind("end_fracture", 0) == 0 && e.path().extension() == ".dump") b = slurp(e.path());
+  const std::string a = end_fracture_dump(full.dir), b = end_fracture_dump(cut.dir);  // 17 digits
   ASSERT_FALSE(a.empty());
   EXPECT_TRUE(a == b) << "final state differs after a stop and resume in the ramped relaxation";
 }
@@ -569,11 +574,7 @@ TEST(Experiment, KilledAndResumedEqualsUninterrupted) {
   const auto rr = sh("run --resume " + cut.string() + " --threads 1");
   ASSERT_EQ(rr.code, 0) << rr.out;
   // The final snapshots hold positions and velocities to 17 digits: equal text, equal bits.
-  std::string a, b;
-  for (const auto& e : fs::directory_iterator(full / "snapshots"))
-    if (e.path().filename().string().rfind("end_fracture", 0) == 0 && e.path().extension() == ".dump") a = slurp(e.path());
-  for (const auto& e : fs::directory_iterator(cut / "snapshots"))
-    if (e.path().filename().string().rfind("end_fracture", 0) == 0 && e.path().extension() == ".dump") b = slurp(e.path());
+  const std::string a = end_fracture_dump(full), b = end_fracture_dump(cut);
   ASSERT_FALSE(a.empty());
   EXPECT_TRUE(a == b) << "final state differs after kill and resume";
   EXPECT_EQ(slurp(full / "timeseries.csv"), slurp(cut / "timeseries.csv"));

@@ -31,14 +31,16 @@ namespace {
 // A change of the gray's velocity by V_e takes t_r = ramp_strain H / V_e (0: at once). At
 // once, it sends a shear wave of stress rho c dV down the sample, doubled where it meets
 // the fixed black layer.
-double ramp_steps(const StageContext& x, const StageConfig& sc) {
-  return sc.real("ramp_strain") * x.st.height / (sc.real("velocity") * x.e.set.dt);
+// Steps at V_e over the strain given by key (unrounded).
+double strain_steps(const StageContext& x, const StageConfig& sc, const char* key) {
+  return sc.real(key) * x.st.height / (sc.real("velocity") * x.e.set.dt);
 }
+double ramp_steps(const StageContext& x, const StageConfig& sc) { return strain_steps(x, sc, "ramp_strain"); }
 // The gray's pressure goes from the load before the stage to this stage's over
 // pressure_ramp of strain at V_e (0: at once, a step that sends a pressure wave down the
 // sample, doubled where it meets the fixed black layer: tensile when the load drops).
 double pressure_ramp_steps(const StageContext& x, const StageConfig& sc) {
-  return sc.real("pressure_ramp") * x.st.height / (sc.real("velocity") * x.e.set.dt);
+  return strain_steps(x, sc, "pressure_ramp");
 }
 void ramp_pressure(StageContext& x, const StageConfig& sc, double from) {
   const double P = sc.real("pressure");
