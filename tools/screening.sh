@@ -7,6 +7,7 @@
 #   CHI_GROUPS="1.0,5.0" SEEDS="1" tools/screening.sh
 #   POINTS=docs/fidelity/screening/chosen.toml tools/screening.sh   (the confirmation point)
 #   DESIGN=screening_mu01 tools/screening.sh   (the second round, mu = 0.1: docs/fidelity/screening_mu01)
+#   PARALLEL=1 tools/screening.sh      runs at a time (default: one per core), e.g. to leave a core free
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exe=${CRUMBLE_EXE:-build/release/crumble}
@@ -24,7 +25,8 @@ for g in "${groups[@]}"; do
       sed -e "s|^base = .*|base = \"$base\"|" \
           -e "s|^out = .*|out = \"$PWD/runs/$design/$n\"|" \
           -e "s|^chi = .*|chi = [$g]|" \
-          -e "s|^seeds = .*|seeds = [$s]|" "$f" > "$tmp"
+          -e "s|^seeds = .*|seeds = [$s]|" \
+          -e "s|^threads_per_run = .*|&${PARALLEL:+\nparallel = $PARALLEL}|" "$f" > "$tmp"
       echo "== $(date +%T) $n chi $g seed $s"
       "$exe" sweep "$tmp" --no-figures >> "runs/$design/$n.log" 2>&1 || echo "   (some runs failed: runs/$design/$n.log)"
     done
