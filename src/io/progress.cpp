@@ -8,11 +8,12 @@
 
 namespace crumble {
 
-Progress::Progress(std::string stage, std::int64_t total, std::int64_t plain_every)
+Progress::Progress(std::string stage, std::int64_t total, std::int64_t plain_every, bool total_is_limit)
     : stage_(std::move(stage)),
       total_(total),
       every_(plain_every),
       tty_(isatty(fileno(stderr)) != 0),
+      limit_(total_is_limit),
       t0_(std::chrono::steady_clock::now()),
       last_print_(t0_) {}
 
@@ -31,7 +32,11 @@ void Progress::update(std::int64_t done, const std::string& extra) {
   last_ = done;
   const double el = std::chrono::duration<double>(now - t0_).count();
   std::string s;
-  if (total_ > 0) {
+  if (total_ > 0 && limit_) {
+    const double f = static_cast<double>(done) / static_cast<double>(total_);
+    s = fmt::format("[{}] step {} (limit {})  elapsed {}  at most {} more", stage_, done, total_, hms(el),
+                    f > 0 ? hms(el * (1.0 - f) / f) : "?");
+  } else if (total_ > 0) {
     const double f = static_cast<double>(done) / static_cast<double>(total_);
     s = fmt::format("[{}] {:5.1f}%  step {}/{}  elapsed {}  ETA {}", stage_, 100.0 * f, done, total_, hms(el),
                     f > 0 ? hms(el * (1.0 - f) / f) : "?");

@@ -463,7 +463,7 @@ int Experiment::run(std::int64_t max_steps, bool one_stage) {
     const std::int64_t analyze_every = stage_->analyze_every(x, sc);
     if (starting && analyze_every > 0) progress_row();
     Progress prog(fmt::format("{}/{} {}", st_.stage + 1, ps_.stages.size(), sc.type), st_.stage_total,
-                  ps_.integer("output.progress_every"));
+                  ps_.integer("output.progress_every"), stage_->ends_before_total(sc));
     auto t_stage = std::chrono::steady_clock::now();
     std::string reason;
     while (true) {

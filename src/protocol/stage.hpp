@@ -77,6 +77,9 @@ class Stage {
   virtual void end(StageContext&, const StageConfig&) {}
   // A few words for the progress line (e.g. the strain).
   virtual std::string progress(const StageContext&) const { return {}; }
+  // stage_total is a limit that a normal run ends before (rest, fracture): the progress
+  // line then gives the time to the limit as an upper bound, not as an ETA.
+  virtual bool ends_before_total(const StageConfig&) const { return false; }
   virtual bool writes_timeseries() const { return true; }
   // The crack analysis runs when this stage ends (fracture).
   virtual bool analyze_at_end() const { return false; }

@@ -24,6 +24,7 @@ class CompressStage : public Stage {
   bool done(StageContext& x, const StageConfig& sc, std::string& reason) override;
   void end(StageContext& x, const StageConfig& sc) override;
   std::string progress(const StageContext& x) const override;
+  bool ends_before_total(const StageConfig&) const override { return true; }  // at rest, before the time limit
   void save(BinaryWriter& w) const override;
   void load(BinaryReader& r, std::uint32_t version) override;
 
@@ -78,6 +79,8 @@ class FractureStage : public Stage {
   bool done(StageContext& x, const StageConfig& sc, std::string& reason) override;
   std::string progress(const StageContext& x) const override;
   bool analyze_at_end() const override { return true; }
+  // Fractured or saturated before max_strain, unless the end is the strain alone.
+  bool ends_before_total(const StageConfig& sc) const override { return sc.text("end") != "strain"; }
   std::int64_t analyze_every(const StageContext& x, const StageConfig& sc) const override;
   void save(BinaryWriter& w) const override;
   void load(BinaryReader& r, std::uint32_t version) override;
