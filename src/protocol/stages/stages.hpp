@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "protocol/stage.hpp"
+#include "protocol/stages/compress_modes.hpp"
 
 namespace crumble {
 
@@ -14,9 +15,8 @@ class FreeStage : public Stage {
   bool writes_timeseries() const override { return false; }
 };
 
-// Fig. 2 (1): the powders compressed under P_e until at rest, by a piston (a flat top
-// wall) or homogeneously (every y, or every x and y, remapped affinely, each rate driven
-// toward P_e).
+// Fig. 2 (1): the powders compressed under P_e until at rest, in a mode of
+// compress_modes.cpp (a piston, or homogeneously: every y, or every x and y, remapped).
 class CompressStage : public Stage {
  public:
   void begin(StageContext& x, const StageConfig& sc) override;
@@ -30,19 +30,14 @@ class CompressStage : public Stage {
 
  private:
   bool motion_sample(StageContext& x, const StageConfig& sc, std::string& reason);
-  double pxx_over_pe(const StageContext& x) const;  // horizontal contact pressure over P_e
-  enum class Mode : std::uint8_t { Piston, Affine, Isotropic };
-  Mode mode_ = Mode::Piston;
-  double rate_ = 0.0;              // affine, isotropic: vertical compression rate, > 0 compresses [1/s]
-  double rate_x_ = 0.0;            // isotropic: horizontal compression rate [1/s]
-  double pxx_ = -1.0;              // isotropic: last P_xx / P_e (contact virial)
+  std::uint8_t mode_id_ = 0;            // position in registered_compress_modes()
+  std::unique_ptr<CompressMode> mode_;  // how the top (and the sides) move
   // Motion criterion: positions averaged over a window (sampled every check_every steps),
   // by powder id; a powder moves if its mean position moved by more than rest_speed x
   // window since the previous window.
   std::vector<double> mx_, my_;    // previous window's mean position [m]
   std::vector<double> sx_, sy_;    // this window's sums of (position - previous mean) [m]
   double wall_mean_ = 0.0, wall_sum_ = 0.0, force_sum_ = 0.0;  // force_sum_: wall force / (P_e width)
-  double pxx_sum_ = 0.0;           // isotropic: this window's sum of P_xx / P_e
   std::int64_t samples_ = 0;       // samples in this window
   std::int64_t windows_ = 0;       // windows completed
   double movers_ = -1.0;           // last check: fraction of powders moving, wall's mean speed [m/s]
