@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <system_error>
 #include <fstream>
 #include <map>
 #include <random>
@@ -97,13 +98,18 @@ SweepPlan load_sweep(const std::string& path, const std::string& out_override) {
                                            "e.g. \"checkpoint_end_compress.bin\" or \"checkpoint_end_relax.bin\"", path));
     plan.from = fs::absolute(dir / *from).string();
     plan.from_checkpoint = *ck;
-    if (!fs::is_directory(plan.from))
-      throw ConfigError(fmt::format("{}: from = '{}' is not a directory (a sweep's output directory)", path, plan.from));
+    std::error_code ec;  // a name the system refuses (too long, ...) is the config's error, not a crash
+    if (!fs::is_directory(plan.from, ec))
+      throw ConfigError(fmt::format("{}: from = '{}' is not a directory (a sweep's output directory){}", path,
+                                    plan.from, ec ? fmt::format(": {}", ec.message()) : std::string()));
   } else {
     if (t["from_checkpoint"]) throw ConfigError(fmt::format("{}: 'from_checkpoint' goes with 'from'", path));
     if (!base) throw ConfigError(fmt::format("{}: 'base' (the run config of every point) is required", path));
     plan.base = fs::absolute(dir / *base).string();
-    if (!fs::exists(plan.base)) throw ConfigError(fmt::format("{}: base config '{}' does not exist", path, plan.base));
+    std::error_code ec;
+    if (!fs::exists(plan.base, ec))
+      throw ConfigError(fmt::format("{}: base config '{}' does not exist{}", path, plan.base,
+                                    ec ? fmt::format(": {}", ec.message()) : std::string()));
   }
   plan.out = !out_override.empty() ? out_override
              : t["out"].value<std::string>() ? (dir / *t["out"].value<std::string>()).string()
@@ -133,7 +139,8 @@ SweepPlan load_sweep(const std::string& path, const std::string& out_override) {
         throw ConfigError(fmt::format("{}:{}: [set] unknown parameter '{}'; nearest valid: {}", path,
                                       v.source().begin.line, key, fmt::join(nearest_keys(key, all), ", ")));
       }
-      plan.sets.push_back(key + "=" + (v.is_string() ? "\"" + literal(v) + "\"" : literal(v)));
+      plan.sets.push_back(v.is_string() ? fmt::format("{}=\"{}\"", key, literal(v))
+                                        : fmt::format("{}={}", key, literal(v)));
     }
   for (double c : chis)
     for (double d : deltas)

@@ -3,6 +3,7 @@
 // makes the sweep exit 1 and is retried by the same command.
 #include <gtest/gtest.h>
 
+#include "core/parameters.hpp"
 #include "protocol/sweep.hpp"
 #include "support/shell.hpp"
 
@@ -199,4 +200,23 @@ TEST(Sweep, FromAnotherSweepsCheckpoints) {
   const auto nodir = sh(exe + " sweep " + (d / "nodir.toml").string() + " --no-figures");
   EXPECT_EQ(nodir.code, 2);
   EXPECT_NE(nodir.out.find("is not a directory"), std::string::npos) << nodir.out;
+}
+
+// A path the system refuses to look up (here a name longer than NAME_MAX) is the sweep
+// file's error, named, not a crash (found by fuzz_sweep).
+TEST(Sweep, ABaseOrFromNameTheSystemRefusesIsAConfigError) {
+  const auto d = setup("long_name");
+  const std::string name(300, 'f');
+  std::ofstream(d / "long_base.toml") << "base = \"" << name << ".toml\"\nchi = [1.0]\ndelta = [0.0]\n";
+  try {
+    crumble::load_sweep((d / "long_base.toml").string(), (d / "o").string());
+    FAIL() << "no error";
+  } catch (const crumble::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("base config"), std::string::npos) << m;
+    EXPECT_NE(m.find("too long"), std::string::npos) << m;
+  }
+  std::ofstream(d / "long_from.toml") << "from = \"" << name << "\"\nfrom_checkpoint = \"checkpoint_end_relax.bin\"\n"
+                                         "chi = [1.0]\ndelta = [0.0]\n";
+  EXPECT_THROW(crumble::load_sweep((d / "long_from.toml").string(), (d / "o").string()), crumble::ConfigError);
 }
