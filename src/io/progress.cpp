@@ -32,14 +32,12 @@ void Progress::update(std::int64_t done, const std::string& extra) {
   last_ = done;
   const double el = std::chrono::duration<double>(now - t0_).count();
   std::string s;
-  if (total_ > 0 && limit_) {
+  if (total_ > 0) {
     const double f = static_cast<double>(done) / static_cast<double>(total_);
-    s = fmt::format("[{}] step {} (limit {})  elapsed {}  at most {} more", stage_, done, total_, hms(el),
-                    f > 0 ? hms(el * (1.0 - f) / f) : "?");
-  } else if (total_ > 0) {
-    const double f = static_cast<double>(done) / static_cast<double>(total_);
-    s = fmt::format("[{}] {:5.1f}%  step {}/{}  elapsed {}  ETA {}", stage_, 100.0 * f, done, total_, hms(el),
-                    f > 0 ? hms(el * (1.0 - f) / f) : "?");
+    const std::string left = f > 0 ? hms(el * (1.0 - f) / f) : "?";  // to total_ at the rate so far
+    s = limit_ ? fmt::format("[{}] step {} (limit {})  elapsed {}  at most {} more", stage_, done, total_, hms(el), left)
+               : fmt::format("[{}] {:5.1f}%  step {}/{}  elapsed {}  ETA {}", stage_, 100.0 * f, done, total_, hms(el),
+                             left);
   } else {
     s = fmt::format("[{}] step {}  elapsed {}", stage_, done, hms(el));
   }

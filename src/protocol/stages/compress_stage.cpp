@@ -9,7 +9,6 @@
 
 #include <fmt/format.h>
 
-#include "core/reduce.hpp"
 #include "io/binary_stream.hpp"
 #include "protocol/stages/stages.hpp"
 

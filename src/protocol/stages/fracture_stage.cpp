@@ -14,7 +14,7 @@ namespace crumble {
 namespace {
 // Steps of the fracture stage per `strain` of shear (strain = gray displacement / H).
 std::int64_t steps_per(const StageContext& x, const StageConfig& sc, double strain) {
-  return std::max<std::int64_t>(1, std::llround(strain * x.st.height / (sc.real("velocity") * x.e.set.dt)));
+  return std::max<std::int64_t>(1, std::llround(shear_steps(x, sc, strain)));
 }
 std::int64_t saturation_window(const StageConfig& sc) {
   return std::max<std::int64_t>(1, std::llround(sc.real("saturation_strain") / sc.real("saturation_every")));
@@ -30,7 +30,7 @@ void FractureStage::begin(StageContext& x, const StageConfig& sc) {
   below_since_ = -1.0;
   counts_.clear();
   x.st.peak_strain = x.st.fractured_strain = x.st.saturated_strain = -1.0;
-  x.st.stage_total = static_cast<std::int64_t>(std::llround(sc.real("max_strain") * x.st.height / (V * x.e.set.dt)));
+  x.st.stage_total = static_cast<std::int64_t>(std::llround(strain_steps(x, sc, "max_strain")));
   const std::string end = sc.text("end");
   x.log.info("stage fracture: V_e = {:g} m/s{}, P_1 = {}{:g} N/m, H = {:.4g} m, {} initial contacts; fractured when "
              "the shear force stays below {:g} of its peak over strain {:g}; saturated when the crack powders grow by at "
@@ -146,6 +146,5 @@ void FractureStage::load(BinaryReader& r, std::uint32_t version) {
   }
   p_from_ = version >= 5 ? r.get<double>() : 0.0;  // format 4 had no pressure ramp
 }
-
 
 }  // namespace crumble

@@ -25,8 +25,11 @@ double begin_shear(StageContext& x, const StageConfig& sc) {
   return before;
 }
 
+double shear_steps(const StageContext& x, const StageConfig& sc, double strain) {
+  return strain * x.st.height / (sc.real("velocity") * x.e.set.dt);
+}
 double strain_steps(const StageContext& x, const StageConfig& sc, const char* key) {
-  return sc.real(key) * x.st.height / (sc.real("velocity") * x.e.set.dt);
+  return shear_steps(x, sc, sc.real(key));
 }
 double ramp_steps(const StageContext& x, const StageConfig& sc) { return strain_steps(x, sc, "ramp_strain"); }
 double pressure_ramp_steps(const StageContext& x, const StageConfig& sc) {

@@ -6,7 +6,9 @@
 
 namespace crumble {
 
-// Steps at V_e over the strain given by key (unrounded).
+// Steps at V_e over a shear strain (strain H / (V_e dt), unrounded), and over the strain
+// that the stage's key gives.
+double shear_steps(const StageContext& x, const StageConfig& sc, double strain);
 double strain_steps(const StageContext& x, const StageConfig& sc, const char* key);
 // A change of the gray's velocity by V_e takes t_r = ramp_strain H / V_e (0: at once). At
 // once, it sends a shear wave of stress rho c dV down the sample, doubled where it meets
