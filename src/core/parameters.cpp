@@ -99,7 +99,7 @@ std::vector<ParamSpec> make_table() {
              "isotropic: height and periodic width shrink, every x and y remapped, each rate driven to P_e"),
       real("stage.compress.pressure", "N/m", "25.0", 0.0, 1e6, "P_e, wall force per unit width (Table 2)", true),
       real("stage.compress.wall_mass", "-", "1.0", 0.0, 1e6, "piston: wall mass in units of one grid row of mean powders", true),
-      real("stage.compress.wall_vmax", "m/s", "0.5", 0.0, 1e3, "piston: speed limit of the wall (sets impact speeds)", true),
+      real("stage.compress.wall_vmax", "m/s", "1.0", 0.0, 1e3, "piston: speed limit of the wall (sets impact speeds; 1.0 chosen in docs/fidelity/grid_spacing)", true),
       real("stage.compress.affine_speed", "m/s", "0.1", 0.0, 1e3, "affine, isotropic: top (and side) speed limit once powders touch (rate = speed / H x pressure error)", true),
       real("stage.compress.rate_max", "1/s", "100.0", 0.0, 1e6, "affine, isotropic: compression rate while no powders touch", true),
       flag("stage.compress.friction", "true", "friction (material.mu) on during this stage"),

@@ -495,8 +495,11 @@ int Experiment::run(std::int64_t max_steps, bool one_stage) {
         if (fault.bad) {
           log_.info("BLOW-UP at step {} (t = {:.6g} s, stage {}): {}. Likely cause: time step too large for the "
                     "impact speeds (lower time.dt or time.safety, or stage.compress.wall_vmax), or a pressure too "
-                    "high for the powders. The last good checkpoint is kept: {}/checkpoint.bin",
-                    n, e_.time, sc.type, fault.what, out_);
+                    "high for the powders. {}",
+                    n, e_.time, sc.type, fault.what,
+                    fs::exists(fs::path(out_) / "checkpoint.bin")
+                        ? fmt::format("The last good checkpoint is kept: {}/checkpoint.bin", out_)
+                        : std::string("No checkpoint was written before it (output.checkpoint_every)."));
           return 1;
         }
       }

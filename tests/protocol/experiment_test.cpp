@@ -603,11 +603,20 @@ TEST(Experiment, BlowUpNamesStepAndPowderAndKeepsCheckpoint) {
   std::ofstream(d / "case.toml") << small_case;
   // A time step far above the contact period makes overlaps explode on the first impacts.
   const auto r = sh("run " + (d / "case.toml").string() + " --out " + (d / "out").string() +
-                    " --set time.dt=2e-6 --set output.check_every=10 --set output.checkpoint_every=10");
+                    " --set time.dt=2e-6 --set output.check_every=5 --set output.checkpoint_every=5");
   EXPECT_EQ(r.code, 1) << r.out;
   const auto log = slurp(d / "out" / "log.txt");
-  EXPECT_NE(log.find("BLOW-UP at step"), std::string::npos) << log;
+  EXPECT_NE(log.find("BLOW-UP at step 10 "), std::string::npos) << log;  // the check at step 5 passed
   EXPECT_NE(log.find("powders"), std::string::npos) << log;
   EXPECT_NE(log.find("time step"), std::string::npos) << log;  // the likely cause
+  EXPECT_NE(log.find("The last good checkpoint is kept"), std::string::npos) << log;
   EXPECT_TRUE(fs::exists(d / "out" / "checkpoint.bin"));
+  // Without a checkpoint before the blow-up the log must not claim one.
+  const auto r2 = sh("run " + (d / "case.toml").string() + " --out " + (d / "out2").string() +
+                     " --set time.dt=2e-6 --set output.check_every=5 --set output.checkpoint_every=1000");
+  EXPECT_EQ(r2.code, 1) << r2.out;
+  const auto log2 = slurp(d / "out2" / "log.txt");
+  EXPECT_NE(log2.find("No checkpoint was written before it"), std::string::npos) << log2;
+  EXPECT_EQ(log2.find("checkpoint is kept"), std::string::npos) << log2;
+  EXPECT_FALSE(fs::exists(d / "out2" / "checkpoint.bin"));
 }
