@@ -555,22 +555,31 @@ TEST(Experiment, KilledAndResumedEqualsUninterrupted) {
   const auto base = scratch("restart");
   std::ofstream(base / "case.toml") << small_case;
   const auto full = base / "full", cut = base / "cut";
-  ASSERT_EQ(sh("run " + (base / "case.toml").string() + " --out " + full.string() + " --threads 2").code, 0);
-  // Start again, kill -9 once a checkpoint exists, resume (with another thread count).
+  // Four relaxation cycles (about 1 s of wall time) leave time to kill the run inside that stage.
+  const std::string longer = " --set stage.relax.cycles=4";
+  ASSERT_EQ(sh("run " + (base / "case.toml").string() + " --out " + full.string() + " --threads 2" + longer).code, 0);
+  // Start again, kill -9 once a checkpoint inside the relaxation exists, resume (with another thread count).
   const std::string cmd = std::string(CRUMBLE_BINARY) + " run " + (base / "case.toml").string() + " --out " +
-                          cut.string() + " --set output.checkpoint_every=3000 > /dev/null 2>&1 & echo $!";
+                          cut.string() + longer + " --set output.checkpoint_every=3000 > /dev/null 2>&1 & echo $!";
   FILE* f = popen(cmd.c_str(), "r");
   long pid = 0;
   ASSERT_EQ(fscanf(f, "%ld", &pid), 1);
   pclose(f);
+  // A periodic checkpoint newer than the compression's end: the run is inside the relaxation.
+  auto in_relax = [&] {
+    std::error_code ec;
+    const auto a = fs::last_write_time(cut / "checkpoint_end_compress.bin", ec);
+    if (ec) return false;
+    const auto b = fs::last_write_time(cut / "checkpoint.bin", ec);
+    return !ec && b > a && !fs::exists(cut / "checkpoint_end_relax.bin");
+  };
   const auto t0 = std::chrono::steady_clock::now();
-  while (!fs::exists(cut / "checkpoint_end_compress.bin") &&
-         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // into the relaxation stage
+  while (!in_relax() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   ASSERT_EQ(::kill(static_cast<pid_t>(pid), SIGKILL), 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   ASSERT_FALSE(fs::exists(cut / "summary.json")) << "the run finished before it was killed";
+  ASSERT_FALSE(fs::exists(cut / "checkpoint_end_relax.bin")) << "killed after the relaxation, not inside it";
   const auto rr = sh("run --resume " + cut.string() + " --threads 1");
   ASSERT_EQ(rr.code, 0) << rr.out;
   // The final snapshots hold positions and velocities to 17 digits: equal text, equal bits.
