@@ -71,7 +71,9 @@ RunAnalysis analyze_fracture(const Particles& p, const Box& box,
   if (x.size() >= 2) {
     BoxCountOptions bo;
     bo.periodic_x = true;
-    bo.min_size = 2.0 * std::accumulate(p.radius.begin(), p.radius.end(), 0.0) / static_cast<double>(p.size());
+    bo.min_size = o.box_min_size * 2.0 * std::accumulate(p.radius.begin(), p.radius.end(), 0.0) /
+                  static_cast<double>(p.size());
+    bo.min_occupancy = o.box_min_occupancy;
     r.boxes = box_count(x, y, rad, dom, bo);
     r.has_fractal = true;
   }

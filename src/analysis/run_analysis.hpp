@@ -19,6 +19,8 @@ struct RunAnalysisOptions {
   int lost_contacts = 1;   // analysis.lost_contacts
   int min_cluster = 7;     // analysis.min_cluster
   int map_width = 1600;    // analysis.map_width
+  double box_min_size = 1.0;       // analysis.box_min_size: smallest box, in mean diameters
+  double box_min_occupancy = 8.0;  // analysis.box_min_occupancy: the fit window's saturated-end cut
   std::string map_path;    // empty: no PNG
   std::string title;
 };

@@ -89,6 +89,11 @@ std::vector<ParamSpec> make_table() {
       integer("analysis.lost_contacts", "-", "1", 1, 100, "crack powder: lost at least this many initial contacts"),
       integer("analysis.min_cluster", "-", "7", 1, 1e6, "crack clusters smaller than this are removed"),
       integer("analysis.map_width", "px", "1600", 100, 20000, "crack map PNG width"),
+      real("analysis.box_min_size", "diameters", "1.0", 0.0, 100.0,
+           "smallest box of the D_f count, in mean powder diameters", true),
+      real("analysis.box_min_occupancy", "-", "8.0", 0.0, 1e6,
+           "D_f fits box sizes with at least this many crack powders per occupied box (0: every size down to "
+           "box_min_size, as a box count of the crack map would)"),
       real("analysis.progress_strain", "-", "0.01", 0.0, 100.0, "crack analysis every this much fracture strain, rows of fracture_progress.csv (0: none)"),
       flag("analysis.progress_maps", "false", "... and a crack map at each, crack_maps/strain_S.png"),
       // stages: a free flight of given duration

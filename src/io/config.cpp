@@ -46,8 +46,10 @@ ParamValue from_node(const toml::node& n, const std::string& where, const std::s
 }
 
 ParamValue default_of(const ParamSpec& s) {
+  // Checked like a user's value: an integer literal for a real parameter becomes a number,
+  // a default outside its own bounds is an error here rather than a surprise later.
   const auto t = toml::parse("v = " + s.def);
-  return from_node(*t.get("v"), "built-in default", s.key);
+  return check_value(s, from_node(*t.get("v"), "built-in default", s.key), "built-in default");
 }
 
 std::string line_of(const toml::node& n, const std::string& src) {

@@ -334,6 +334,8 @@ RunAnalysis Experiment::analyze_now(const std::string& map_path) const {
   o.lost_contacts = static_cast<int>(ps_.integer("analysis.lost_contacts"));
   o.min_cluster = static_cast<int>(ps_.integer("analysis.min_cluster"));
   o.map_width = static_cast<int>(ps_.integer("analysis.map_width"));
+  o.box_min_size = ps_.real("analysis.box_min_size");
+  o.box_min_occupancy = ps_.real("analysis.box_min_occupancy");
   o.map_path = map_path;
   o.title = fmt::format("chi = {:g}%, Delta = {:g}%, {} powders", ps_.real("contact.chi"), ps_.real("sample.delta"),
                         e_.p.size());
