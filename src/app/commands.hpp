@@ -34,6 +34,7 @@ struct BenchOptions {
   long warmup = -1;   // < 0: the system's default
   bool json = false;
   int per_row = 200, rows = 200;
+  std::string from;   // a run's checkpoint: time its stage from there instead (no files written to the run)
 };
 int bench_command(const BenchOptions& o);
 

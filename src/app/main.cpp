@@ -43,6 +43,11 @@ int main(int argc, char** argv) {
   bench->add_option("--per-row", bo.per_row, "powders per row")->check(CLI::Range(4, 100000));
   bench->add_option("--rows", bo.rows, "rows (even)")->check(CLI::Range(4, 100000));
   bench->add_flag("--json", bo.json, "print one JSON object");
+  bench->add_option("--from", bo.from,
+                    "a run's checkpoint (e.g. RUN/checkpoint_end_relax.bin): time the steps of its next stage as the run "
+                    "takes them (walls, drive, checks, timeseries; no checkpoints, snapshots or crack analysis); "
+                    "--system and its options are then unused")
+      ->check(CLI::ExistingFile);
 
   auto* params = app.add_subcommand("params", "list every parameter with unit, default, bounds, description");
 
