@@ -22,6 +22,9 @@ import statistics
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from screening_report import write_text  # noqa: E402
+
 FILES = ("config.toml", "summary.json", "log.txt", "checkpoint_end_fracture.bin")
 
 
@@ -92,12 +95,7 @@ def main(argv=None):
     for (chi, delta), v in sorted(points.items()):
         diff = [b - c for c, b in v if b is not None and c is not None]
         L.append(f"| {chi:g} | {delta:g} | {len(v)} | {ms([x for x, _ in v])} | {ms([y for _, y in v])} | {ms(diff)} |")
-    text = "\n".join(L) + "\n"
-    if a.out:
-        with open(a.out, "w") as f:
-            f.write(text)
-    else:
-        sys.stdout.write(text)
+    write_text("\n".join(L) + "\n", a.out)
 
 
 if __name__ == "__main__":

@@ -29,21 +29,7 @@ TEST(AnalyzeCommand, RecomputesWithOtherThresholds) {
   const fs::path d = fs::temp_directory_path() / "crumble_analyze";
   fs::remove_all(d);
   fs::create_directories(d);
-  std::ofstream(d / "case.toml") << R"(
-[sample]
-nx = 14
-ny = 14
-[[stage]]
-type = "compress"
-max_time = 0.002
-[[stage]]
-type = "relax"
-cycles = 0.5
-[[stage]]
-type = "fracture"
-max_strain = 0.1
-)";
-  ASSERT_EQ(sh("run " + (d / "case.toml").string() + " --out " + (d / "run").string()).code, 0);
+  crumble::test::short_run(d);
   const auto first = slurp(d / "run" / "summary.json");
   const long broken = json_int(first, "broken_contacts"), before_cut = json_int(first, "crack_powders_before_cut");
   ASSERT_GT(broken, 0) << first;

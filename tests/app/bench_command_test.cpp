@@ -32,22 +32,7 @@ TEST(BenchCommand, FromACheckpointTimesItsNextStageAndLeavesTheRun) {
   const fs::path d = fs::temp_directory_path() / "crumble_bench_from";
   fs::remove_all(d);
   fs::create_directories(d);
-  std::ofstream(d / "case.toml") << R"(
-[sample]
-nx = 14
-ny = 14
-[[stage]]
-type = "compress"
-max_time = 0.002
-[[stage]]
-type = "relax"
-cycles = 0.5
-[[stage]]
-type = "fracture"
-max_strain = 0.1
-)";
-  const auto run = d / "run";
-  ASSERT_EQ(sh("run " + (d / "case.toml").string() + " --out " + run.string()).code, 0);
+  const auto run = crumble::test::short_run(d);
   const auto before = listing(run);
   const auto r = sh("bench --from " + (run / "checkpoint_end_relax.bin").string() +
                     " --steps 200 --warmup 50 --threads 1 --json");

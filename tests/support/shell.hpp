@@ -65,6 +65,29 @@ inline std::filesystem::path scratch_dir(const std::string& prefix, const std::s
   return d;
 }
 
+// A short three-stage run of 14 x 14 powders (about a second) in DIR/run, made from
+// DIR/case.toml; returns the run directory. The run must succeed.
+inline std::filesystem::path short_run(const std::filesystem::path& dir) {
+  std::ofstream(dir / "case.toml") << R"(
+[sample]
+nx = 14
+ny = 14
+[[stage]]
+type = "compress"
+max_time = 0.002
+[[stage]]
+type = "relax"
+cycles = 0.5
+[[stage]]
+type = "fracture"
+max_strain = 0.1
+)";
+  const auto run = dir / "run";
+  const auto r = crumble_cli("run " + (dir / "case.toml").string() + " --out " + run.string());
+  if (r.code != 0) throw std::runtime_error("short_run failed: " + r.out);
+  return run;
+}
+
 // The number after "KEY": in a JSON text (summary.json); throws if the key is missing.
 inline double json_number(const std::string& json, const std::string& key) {
   const auto at = json.find("\"" + key + "\": ");
