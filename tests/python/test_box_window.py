@@ -22,7 +22,7 @@ def rows(text):
     out = []
     for line in text.splitlines():
         cells = [c.strip() for c in line.strip("|").split("|")]
-        if len(cells) == 8 and cells[1] not in ("chi", "---"):
+        if len(cells) >= 7 and cells[1] not in ("chi", "---", "Delta") and not cells[0].isdigit():
             out.append(cells)
     return out
 
@@ -34,11 +34,14 @@ def test_default_window_reproduces_the_summary_and_leaves_the_run(tiny_run, tmp_
                           "--min-size", "1", "--min-occupancy", "8"]))
     assert len(same) == 1
     assert float(same[0][5]) == round(d_f, 3) and same[0][6] == same[0][5]
-    other = rows(run_tool([str(tiny_run), "--exe", CRUMBLE, "--scratch", str(tmp_path / "b")]))
-    # From an eighth of a diameter the discs' own area enters: a steeper slope.
-    assert float(other[0][6]) > float(other[0][5])
-    assert other[0][7].startswith("0.025")  # the smallest box: 0.125 of a 0.2 mm diameter
+    other = rows(run_tool([str(tiny_run), "--exe", CRUMBLE, "--scratch", str(tmp_path / "b"),
+                           "--min-size", "1,0.125"]))
+    assert len(other[0]) == 8  # run, chi, Delta, seed, crack powders, default, two windows
+    # From an eighth of a diameter the discs' own area enters: a steeper slope than from one.
+    assert float(other[0][6]) < float(other[0][7])
     assert (tiny_run / "summary.json").read_text() == summary
+    written = json.loads((tmp_path / "b" / "min0.125_occ0" / "run" / "summary.json").read_text())
+    assert abs(written["box_sizes"][0] - 0.125 * 2e-4) < 0.01 * 2e-4  # the smallest box: d / 8
 
 
 def test_runs_without_a_checkpoint_are_skipped(tmp_path):
