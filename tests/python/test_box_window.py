@@ -47,3 +47,10 @@ def test_default_window_reproduces_the_summary_and_leaves_the_run(tiny_run, tmp_
 def test_runs_without_a_checkpoint_are_skipped(tmp_path):
     r = subprocess.run([sys.executable, SCRIPT, str(tmp_path), "--exe", CRUMBLE], capture_output=True, text=True)
     assert r.returncode != 0 and "skipped" in r.stderr
+
+
+def test_figure_is_a_png(tiny_run, tmp_path):
+    fig = tmp_path / "fig.png"
+    run_tool([str(tiny_run), "--exe", CRUMBLE, "--scratch", str(tmp_path / "c"), "--min-size", "0.125",
+              "--figure", str(fig)])
+    assert fig.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
