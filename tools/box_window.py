@@ -71,7 +71,7 @@ def main(argv=None):
     ap.add_argument("--min-size", default="0.125", help="comma-separated: one window per value")
     ap.add_argument("--min-occupancy", type=float, default=0.0)
     ap.add_argument("--out")
-    ap.add_argument("--figure", help="also Fig. 4 through the default and the last window, side by side (PNG)")
+    ap.add_argument("--figure", help="also Fig. 4 through the default, the first and the last window, side by side (PNG)")
     a = ap.parse_args(argv)
     sizes = [float(x) for x in a.min_size.split(",")]
     rows = []
@@ -104,30 +104,37 @@ def main(argv=None):
         L.append(f"| {chi:g} | {delta:g} | {len(v)} | " + " | ".join(cols) + " |")
     write_text("\n".join(L) + "\n", a.out)
     if a.figure:
-        figure(rows, sizes[-1], a.min_occupancy, a.figure)
+        figure(rows, sizes, a.min_occupancy, a.figure)
 
 
-def figure(rows, min_size, min_occupancy, path):
-    """Fig. 4 twice: D_f against Delta per chi (mean ± sd over seeds), default window left."""
+def figure(rows, sizes, min_occupancy, path):
+    """Fig. 4 through the default window and the first and last of SIZES, side by side:
+    D_f against Delta per chi, mean ± sd over seeds."""
     import figures  # matplotlib (Agg), and Fig. 4's own per-chi drawing
     plt = figures.plt
-    runs = [{"chi": float(par["contact.chi"]), "delta": float(par["sample.delta"]),
-             "default": "nan" if d0 is None else str(d0), "other": "nan" if ds[-1] is None else str(ds[-1])}
-            for _, par, _, d0, ds in rows]
+    picks = sorted({0, len(sizes) - 1})
+    runs = []
+    for _, par, _, d0, ds in rows:
+        r = {"chi": float(par["contact.chi"]), "delta": float(par["sample.delta"]),
+             "default": "nan" if d0 is None else str(d0)}
+        for k in picks:
+            r[f"w{k}"] = "nan" if ds[k] is None else str(ds[k])
+        runs.append(r)
     colours = figures.chi_colours(runs)
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), layout="constrained", sharey=True)
-    titles = {"default": "default window: from 1 d, >= 8 powders per box",
-              "other": f"from {min_size:g} d, occupancy >= {min_occupancy:g}"}
-    for ax, col in zip(axes, ("default", "other")):
+    cols = ["default"] + [f"w{k}" for k in picks]
+    titles = ["default: from 1 d, >= 8 powders per box"] + \
+        [f"from {sizes[k]:g} d, occupancy >= {min_occupancy:g}" for k in picks]
+    fig, axes = plt.subplots(1, len(cols), figsize=(5.2 * len(cols), 4.4), layout="constrained", sharey=True)
+    for ax, col, title in zip(axes, cols, titles):
         ax.axhspan(1.2, 1.6, color="0.9", zorder=0)  # the paper's D_f for Delta < 1
         ax.axhline(2.0, color="0.5", ls="--", lw=0.8, zorder=0)
         handles = figures.plot_per_chi(ax, figures.seed_statistics(runs, col), colours)
         ax.set_xlabel(r"$\Delta$ [%]")
-        ax.set_title(titles[col], fontsize="medium")
-    axes[0].set_ylabel(r"$D_{\rm f}$ [-] (grey band: the paper's 1.2-1.6 for $\Delta$ < 1)")
+        ax.set_title(title, fontsize="medium")
+    axes[0].set_ylabel(r"$D_{\rm f}$ [-] (grey: the paper's 1.2-1.6 for $\Delta$ < 1)")
     axes[0].set_ylim(0.8, 2.1)
-    axes[1].legend(handles=handles, loc="lower right", fontsize="small")
-    fig.savefig(path, dpi=110)
+    axes[-1].legend(handles=handles, loc="lower right", fontsize="small")
+    fig.savefig(path, dpi=100)
     plt.close(fig)
 
 
