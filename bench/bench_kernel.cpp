@@ -2,6 +2,10 @@
 // (docs/performance.md). Run with OMP_NUM_THREADS=1 for per-core figures.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <vector>
+
+#include "analysis/box_count.hpp"
 #include "contact/pair_kernel.hpp"
 #include "protocol/bench_system.hpp"
 
@@ -65,5 +69,23 @@ void BM_Step(benchmark::State& st) {
 BENCHMARK(BM_Step)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// Box counting of 40,000 touching discs filling a 200 x 200 hexagonal sample (the
+// analysis every 0.01 of fracture strain does this for the crack powders).
+static void BM_BoxCount(benchmark::State& st) {
+  std::vector<double> x, y, r;
+  const double h = std::sqrt(3.0) / 2;
+  for (int j = 0; j < 200; ++j)
+    for (int i = 0; i < 200; ++i) {
+      x.push_back(i + 0.5 * (j % 2) + 0.25);
+      y.push_back(0.5 + j * h);
+      r.push_back(0.5);
+    }
+  const crumble::Domain d{0, 200, 0, 0.5 + 199 * h + 0.5};
+  crumble::BoxCountOptions o;
+  o.periodic_x = true;
+  for (auto _ : st) benchmark::DoNotOptimize(crumble::box_count(x, y, r, d, o).fractal_dimension);
+}
+BENCHMARK(BM_BoxCount)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -165,7 +165,8 @@ TEST(AnalysisBoxCount, BadInputThrows) {
   EXPECT_THROW(box_count(std::vector<double>{0.5}, std::vector<double>{0.5}, {}, unit, big), std::invalid_argument);
 }
 
-TEST(AnalysisBoxCount, FortyThousandDiscsWellUnderASecond) {
+TEST(AnalysisBoxCount, FortyThousandTouchingDiscsFillTheDomain) {
+  // (Its speed: BM_BoxCount in bench/bench_kernel.cpp.)
   // 200 x 200 hexagonal lattice of touching discs, radius 0.5, filling the box.
   std::vector<double> x, y, r;
   const double h = std::sqrt(3.0) / 2;
@@ -178,16 +179,11 @@ TEST(AnalysisBoxCount, FortyThousandDiscsWellUnderASecond) {
   const Domain d{0, 200, 0, 0.5 + 199 * h + 0.5};
   BoxCountOptions o;
   o.periodic_x = true;
-  const auto t0 = std::chrono::steady_clock::now();
   const auto res = box_count(x, y, r, d, o);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(secs, 0.5);
   EXPECT_NEAR(res.min_size, 1.0, 1e-12);  // mean diameter
   EXPECT_NEAR(res.fractal_dimension, 2.0, 0.02);
   // The centres alone: default min size = the nearest-neighbour distance 1.
-  const auto t1 = std::chrono::steady_clock::now();
   const auto pts = box_count(x, y, {}, d, o);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count(), 0.5);
   EXPECT_NEAR(pts.min_size, 1.0, 1e-9);
   EXPECT_NEAR(pts.fractal_dimension, 2.0, 0.02);
 }
