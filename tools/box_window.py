@@ -18,12 +18,12 @@ import argparse
 import json
 import os
 import shutil
-import statistics
 import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from screening_report import write_text  # noqa: E402
+from sweep_report import ms  # noqa: E402
 
 FILES = ("config.toml", "summary.json", "log.txt", "checkpoint_end_fracture.bin")
 
@@ -48,15 +48,6 @@ def reanalyze(run, scratch, exe, min_size, min_occupancy):
         sys.exit(f"{run}: the reanalysis found {other.get('crack_powders')} crack powders, "
                  f"summary.json {base.get('crack_powders')} (another build's analysis?)")
     return base, other
-
-
-def ms(v):
-    v = [x for x in v if x is not None]
-    if not v:
-        return "-"
-    if len(v) == 1:
-        return f"{v[0]:.2f}"
-    return f"{statistics.mean(v):.2f} ± {statistics.stdev(v):.2f}"
 
 
 def f3(x):
@@ -100,7 +91,7 @@ def main(argv=None):
     L += ["", "Mean ± sample standard deviation over the runs of each point:", "",
           "| chi | Delta | runs | default | " + " | ".join(heads) + " |", "| --- " * (4 + len(sizes)) + "|"]
     for (chi, delta), v in sorted(points.items()):
-        cols = [ms([r[k] for r in v]) for k in range(1 + len(sizes))]
+        cols = [ms([r[k] for r in v], "{:.2f}") for k in range(1 + len(sizes))]
         L.append(f"| {chi:g} | {delta:g} | {len(v)} | " + " | ".join(cols) + " |")
     write_text("\n".join(L) + "\n", a.out)
     if a.figure:

@@ -27,7 +27,15 @@ namespace fs = std::filesystem;
 int bench_from(const BenchOptions& o) {
   const fs::path ck(o.from);
   const fs::path cfg = ck.parent_path() / "config.toml";
-  const fs::path tmp = fs::temp_directory_path() / fmt::format("crumble_bench_{}", ::getpid());
+  // The scratch copy goes however this ends.
+  struct Scratch {
+    fs::path dir;
+    ~Scratch() {
+      std::error_code ec;
+      fs::remove_all(dir, ec);
+    }
+  } const scratch{fs::temp_directory_path() / fmt::format("crumble_bench_{}", ::getpid())};
+  const fs::path& tmp = scratch.dir;
   try {
     if (!fs::exists(cfg)) throw ConfigError(fmt::format("{}: no config.toml beside the checkpoint", ck.string()));
     ParamSet ps = load_config(cfg.string());
@@ -51,7 +59,6 @@ int bench_from(const BenchOptions& o) {
     const int rc = x.run(o.steps);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto taken = e.step_count - s0;
-    fs::remove_all(tmp);
     if (rc != 0) throw std::runtime_error("the timed steps failed (see the message above)");
     const bool same_stage = !x.finished() && x.state().stage == stage_at;
     const double n = static_cast<double>(e.p.size());
@@ -73,18 +80,12 @@ int bench_from(const BenchOptions& o) {
     }
     return 0;
   } catch (const ConfigError& e) {
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
     fmt::print(stderr, "error: {}\n", e.what());
     return 2;
   } catch (const CheckpointError& e) {
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
     fmt::print(stderr, "error: {}\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
     fmt::print(stderr, "error: {}\n", e.what());
     return 1;
   }
