@@ -8,6 +8,8 @@
 #   POINTS=docs/fidelity/screening/chosen.toml tools/screening.sh   (the confirmation point)
 #   DESIGN=screening_mu01 tools/screening.sh   (the second round, mu = 0.1: docs/fidelity/screening_mu01)
 #   PARALLEL=1 tools/screening.sh      runs at a time (default: one per core), e.g. to leave a core free
+#   TABLES=0 tools/screening.sh        skip the closing pass that writes every point's sweep.csv (that
+#                                      pass also makes any run still missing, PARALLEL at a time)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 exe=${CRUMBLE_EXE:-build/release/crumble}
@@ -32,7 +34,11 @@ for g in "${groups[@]}"; do
     done
   done
 done
+[ "${TABLES:-1}" = 0 ] && exit 0
 for f in "$src"/cfg*.toml $(ls "$src"/chosen.toml 2>/dev/null); do
-  "$exe" sweep "$f" --no-figures > /dev/null 2>&1 || true
+  tmp=runs/$design/.$(basename "$f" .toml)_all.toml
+  sed -e "s|^base = .*|base = \"$base\"|" -e "s|^out = .*|out = \"$PWD/runs/$design/$(basename "$f" .toml)\"|" \
+      -e "s|^threads_per_run = .*|&${PARALLEL:+\nparallel = $PARALLEL}|" "$f" > "$tmp"
+  "$exe" sweep "$tmp" --no-figures > /dev/null 2>&1 || true
 done
 echo "== $(date +%T) done: runs/$design/cfg*/sweep.csv"

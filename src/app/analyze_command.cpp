@@ -5,28 +5,63 @@
 #include "app/commands.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
+#include "neighbor/contact_list.hpp"
 #include "protocol/experiment.hpp"
 
 namespace crumble {
 
 namespace fs = std::filesystem;
 
+namespace {
+// The checkpoint written when the stage before the first stage of type `type` ended:
+// the state at the start of that stage.
+std::string checkpoint_before(const ParamSet& ps, const std::string& type) {
+  for (std::size_t k = 0; k < ps.stages.size(); ++k)
+    if (ps.stages[k].type == type) {
+      if (k == 0) break;
+      return "checkpoint_end_" + ps.stages[k - 1].type + ".bin";
+    }
+  throw ConfigError(fmt::format("analysis.crack_reference = \"{}\": the run has no '{}' stage after another stage",
+                                type, type));
+}
+
+// The contacts of `ref` (a state before the layers were picked) as a stage begun on it
+// sees them: without the pairs inside a layer of `now` (neighbor/contact_list.hpp).
+std::vector<IdPair> contacts_with_layers_of(Engine& ref, const Particles& now) {
+  std::vector<std::uint8_t> group_of_id(now.size());
+  for (std::size_t i = 0; i < now.size(); ++i) group_of_id[now.id[i]] = now.group[i];
+  std::vector<IdPair> out;
+  for (const auto& [a, b] : ref.touching_pairs())
+    if (!skip_pair(group_of_id[a], group_of_id[b])) out.emplace_back(a, b);
+  return out;
+}
+}  // namespace
+
 int analyze_command(const std::string& dir, const std::vector<std::string>& sets) {
   ParamSet ps;
+  std::string reference_checkpoint;  // non-empty: the initial network is read from it
   try {
     const auto cfg = fs::path(dir) / "config.toml";
     if (!fs::exists(cfg)) throw ConfigError(fmt::format("{}: no config.toml (not a run directory)", dir));
     if (!fs::exists(fs::path(dir) / "checkpoint_end_fracture.bin"))
       throw ConfigError(fmt::format("{}: no checkpoint_end_fracture.bin; the fracture stage has not finished", dir));
     ps = load_config(cfg.string());
+    const std::string run_reference = ps.text("analysis.crack_reference");
     for (const auto& s : sets) {
       if (s.rfind("analysis.", 0) != 0)
         throw ConfigError(fmt::format("--set {}: analyze only changes analysis.* keys (see `crumble params`)", s));
       apply_override(ps, s);
     }
-    Log quiet;  // verify the checkpoint before anything in the directory changes
+    if (ps.text("analysis.crack_reference") != run_reference) {
+      reference_checkpoint = checkpoint_before(ps, ps.text("analysis.crack_reference"));
+      if (!fs::exists(fs::path(dir) / reference_checkpoint))
+        throw ConfigError(fmt::format("{}: no {}, the state that analysis.crack_reference = \"{}\" reads", dir,
+                                      reference_checkpoint, ps.text("analysis.crack_reference")));
+    }
+    Log quiet;  // verify the checkpoints before anything in the directory changes
     quiet.quiet = true;
     Experiment::load(ps, dir, "checkpoint_end_fracture.bin", quiet);
+    if (!reference_checkpoint.empty()) Experiment::load(ps, dir, reference_checkpoint, quiet);
   } catch (const ConfigError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 2;
@@ -38,6 +73,14 @@ int analyze_command(const std::string& dir, const std::vector<std::string>& sets
     Log log((fs::path(dir) / "log.txt").string());
     log.info("crumble {} analyze {}{}", CRUMBLE_VERSION, dir, sets.empty() ? "" : fmt::format(" --set {}", fmt::join(sets, " --set ")));
     auto x = Experiment::load(ps, dir, "checkpoint_end_fracture.bin", log);
+    if (!reference_checkpoint.empty()) {
+      Log quiet;
+      quiet.quiet = true;
+      auto ref = Experiment::load(ps, dir, reference_checkpoint, quiet);
+      x.set_initial_contacts(contacts_with_layers_of(ref.engine(), x.engine().p));
+      log.info("initial contacts for the crack analysis: those of {} (analysis.crack_reference = \"{}\")",
+               reference_checkpoint, ps.text("analysis.crack_reference"));
+    }
     x.reanalyze();
     log.info("updated {}/summary.json and crack_map.png", dir);
   } catch (const std::exception& e) {

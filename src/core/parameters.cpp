@@ -88,6 +88,9 @@ std::vector<ParamSpec> make_table() {
       // analysis (section 4)
       integer("analysis.lost_contacts", "-", "1", 1, 100, "crack powder: lost at least this many initial contacts"),
       integer("analysis.min_cluster", "-", "7", 1, 1e6, "crack clusters smaller than this are removed"),
+      choice("analysis.crack_reference", "\"fracture\"", {"fracture", "relax"},
+             "the initial contacts a crack powder loses: the network at the start of the fracture stage "
+             "(MODEL.md), or at the start of the relaxation (the one the compression formed)"),
       integer("analysis.map_width", "px", "1600", 100, 20000, "crack map PNG width"),
       real("analysis.box_min_size", "diameters", "1.0", 0.0, 100.0,
            "smallest box of the D_f count, in mean powder diameters", true),

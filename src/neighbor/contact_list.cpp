@@ -17,10 +17,11 @@ std::uint64_t pair_key(std::int64_t a, std::int64_t b) {
   return (lo << 32) | hi;
 }
 
+}  // namespace
+
 bool skip_pair(std::uint8_t gi, std::uint8_t gj) {
   return gi == gj && gi != static_cast<std::uint8_t>(Group::Free);
 }
-}  // namespace
 
 void ContactList::save_history(const Particles& p) {
   const std::size_t np = size();

@@ -21,6 +21,10 @@ struct alignas(64) PackedParticle {
   double pad0, pad1;
 };
 
+// Powders of one boundary layer (the same group, not free) are never a pair: the layer
+// moves as one body.
+bool skip_pair(std::uint8_t gi, std::uint8_t gj);
+
 struct ContactList {
   // Pair arrays (structure of arrays), ordered by i.
   std::vector<std::uint32_t> i, j;

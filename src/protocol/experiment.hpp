@@ -31,6 +31,9 @@ class Experiment {
   // Recomputes the crack analysis with the current analysis.* parameters and rewrites
   // summary.json and crack_map.png (for `crumble analyze`).
   void reanalyze();
+  // Replaces the crack analysis's initial contact network (id pairs, sorted), e.g. with
+  // the one at the start of another stage (`crumble analyze --set analysis.crack_reference=...`).
+  void set_initial_contacts(std::vector<IdPair> initial) { st_.initial = std::move(initial); }
   // Runs the remaining stages, or at most max_steps steps of them (>= 0), after which a
   // later call goes on exactly where this one stopped. Returns 0, or 1 after a blow-up
   // (message logged), or 128 + signal after a stop request (core/stop_request.hpp): the

@@ -38,7 +38,7 @@ struct ExperimentState {
   bool layers = false;             // black/gray picked
   double height = 0.0;             // sample height H at the start of the stage [m]
   double x0 = 0.0;                 // gray displacement at the start of the stage [m]
-  std::vector<IdPair> initial;     // contacts at the start of fracture
+  std::vector<IdPair> initial;     // contacts at the start of fracture (or relax: analysis.crack_reference)
   double free_area = -1.0;         // S_f after relaxation (eq. 4), -1 until known
   double coordination = -1.0;      // mean coordination after relaxation
   double six_fraction = -1.0;      // free powders with >= 6 contacts after relaxation (hexagonal order)

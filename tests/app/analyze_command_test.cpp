@@ -66,3 +66,76 @@ TEST(AnalyzeCommand, BoxcountPrintsJsonForALine) {
   EXPECT_NEAR(std::stod(r.out.substr(p + 21)), 1.0, 0.05);
   EXPECT_EQ(sh("boxcount " + (d / "nothere.csv").string()).code, 2);
 }
+
+// analysis.crack_reference: a run that records the network at the start of the relaxation
+// and a run that records it at the start of fracture, each reanalyzed with the other's
+// reference, give the other's analysis exactly (the same trajectory: the fracture ends at
+// a fixed strain, so the reference does not change when it stops).
+TEST(AnalyzeCommand, CrackReferenceOfAnotherStageEqualsTheRunWithIt) {
+  const fs::path d = fs::temp_directory_path() / "crumble_analyze_reference";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  std::ofstream(d / "case.toml") << R"(
+[sample]
+nx = 14
+ny = 14
+[[stage]]
+type = "compress"
+max_time = 0.002
+[[stage]]
+type = "relax"
+cycles = 0.5
+[[stage]]
+type = "fracture"
+max_strain = 0.06
+end = "strain"
+)";
+  const auto a = d / "a", b = d / "b";
+  ASSERT_EQ(sh("run " + (d / "case.toml").string() + " --out " + a.string()).code, 0);
+  ASSERT_EQ(sh("run " + (d / "case.toml").string() + " --out " + b.string() +
+               " --set analysis.crack_reference=relax").code, 0);
+  const auto sa = slurp(a / "summary.json"), sb = slurp(b / "summary.json");
+  ASSERT_GT(json_int(sb, "broken_contacts"), 0) << sb;
+  // P_0 = 4 P_e and the adhesion make new contacts in the relaxation: other networks.
+  ASSERT_NE(json_int(sa, "initial_contacts"), json_int(sb, "initial_contacts"));
+  const char* keys[] = {"initial_contacts", "broken_contacts", "crack_powders", "crack_clusters", "fragments"};
+  auto r = sh("analyze " + a.string() + " --set analysis.crack_reference=relax");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto ra = slurp(a / "summary.json");
+  for (const char* k : keys) EXPECT_EQ(json_int(ra, k), json_int(sb, k)) << k;
+  EXPECT_NE(slurp(a / "log.txt").find("those of checkpoint_end_compress.bin"), std::string::npos);
+  r = sh("analyze " + b.string() + " --set analysis.crack_reference=fracture");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto rb = slurp(b / "summary.json");
+  for (const char* k : keys) EXPECT_EQ(json_int(rb, k), json_int(sa, k)) << k;
+  // Without the checkpoint the reference needs, the error names it and changes nothing.
+  fs::remove(a / "checkpoint_end_compress.bin");
+  r = sh("analyze " + a.string() + " --set analysis.crack_reference=relax");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("checkpoint_end_compress.bin"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(a / "summary.json"), ra);
+}
+
+// A run without a relaxation stage has no network at its start to read.
+TEST(AnalyzeCommand, CrackReferenceWithoutThatStageIsAnError) {
+  const fs::path d = fs::temp_directory_path() / "crumble_analyze_noreference";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  std::ofstream(d / "case.toml") << R"(
+[sample]
+nx = 10
+ny = 10
+[[stage]]
+type = "compress"
+max_time = 0.001
+[[stage]]
+type = "fracture"
+max_strain = 0.02
+end = "strain"
+)";
+  ASSERT_EQ(sh("run " + (d / "case.toml").string() + " --out " + (d / "run").string()).code, 0);
+  const auto r = sh("analyze " + (d / "run").string() + " --set analysis.crack_reference=relax");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("analysis.crack_reference"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no 'relax' stage"), std::string::npos) << r.out;
+}

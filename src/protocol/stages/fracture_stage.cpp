@@ -24,7 +24,10 @@ std::int64_t saturation_window(const StageConfig& sc) {
 void FractureStage::begin(StageContext& x, const StageConfig& sc) {
   p_from_ = begin_shear(x, sc);
   const double V = sc.real("velocity");
-  x.st.initial = x.e.touching_pairs();
+  // The crack powders' initial network (analysis.crack_reference): this stage's start,
+  // unless the relaxation recorded its own.
+  const bool from_relax = x.ps.text("analysis.crack_reference") == "relax" && !x.st.initial.empty();
+  if (!from_relax) x.st.initial = x.e.touching_pairs();
   peak_ = win_sum_ = 0.0;
   win_n_ = 0;
   below_since_ = -1.0;
@@ -32,7 +35,7 @@ void FractureStage::begin(StageContext& x, const StageConfig& sc) {
   x.st.peak_strain = x.st.fractured_strain = x.st.saturated_strain = -1.0;
   x.st.stage_total = static_cast<std::int64_t>(std::llround(strain_steps(x, sc, "max_strain")));
   const std::string end = sc.text("end");
-  x.log.info("stage fracture: V_e = {:g} m/s{}, P_1 = {}{:g} N/m, H = {:.4g} m, {} initial contacts; fractured when "
+  x.log.info("stage fracture: V_e = {:g} m/s{}, P_1 = {}{:g} N/m, H = {:.4g} m, {} initial contacts (at the start of {}); fractured when "
              "the shear force stays below {:g} of its peak over strain {:g}; saturated when the crack powders grow by at "
              "most {:g} over strain {:g} (counted every {:g}); stops {}{}at strain {:g}",
              V,
@@ -43,7 +46,8 @@ void FractureStage::begin(StageContext& x, const StageConfig& sc) {
                  ? fmt::format("{:g} N/m over strain {:g} ({:.0f} steps) to ", p_from_, sc.real("pressure_ramp"),
                                pressure_ramp_steps(x, sc))
                  : "",
-             sc.real("pressure"), x.st.height, x.st.initial.size(), sc.real("drop_fraction"),
+             sc.real("pressure"), x.st.height, x.st.initial.size(), from_relax ? "the relaxation" : "this stage",
+             sc.real("drop_fraction"),
              sc.real("hold_strain"), sc.real("saturation_growth"), sc.real("saturation_strain"),
              sc.real("saturation_every"),
              end == "drop" ? "when fractured, or " : end == "saturation" ? "when saturated, or "

@@ -12,6 +12,7 @@ namespace crumble {
 
 void RelaxStage::begin(StageContext& x, const StageConfig& sc) {
   p_from_ = begin_shear(x, sc);
+  if (x.ps.text("analysis.crack_reference") == "relax") x.st.initial = x.e.touching_pairs();
   const double V = sc.real("velocity"), A = sc.real("gamma0") * x.st.height;
   // Ramped, each turn takes 2 t_r instead of no time, and the stage ends on the path.
   const double turns = std::ceil(2.0 * sc.real("cycles") - 0.5);
