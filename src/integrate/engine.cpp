@@ -44,9 +44,9 @@ void Engine::rebuild() {
   const double cell = 2.0 * max_radius_ + set.skin;
   if (set.sort_every > 0 && rebuilds % set.sort_every == 0 && set.kernel == KernelKind::Fast) {
     // Spatial sort: order powders by cell for locality; history follows by id.
-    cl_.save_history(p);
     cells_.build(p, box, cell);
     p.permute(cells_.items);
+    cl_.save_history(cells_.items);
   }
   cells_.build(p, box, cell);
   if (set.kernel == KernelKind::Fast) cl_.build(p, box, cells_, set.skin, cp);

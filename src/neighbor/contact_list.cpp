@@ -10,55 +10,43 @@
 
 namespace crumble {
 
-namespace {
-std::uint64_t pair_key(std::int64_t a, std::int64_t b) {
-  const auto lo = static_cast<std::uint64_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint64_t>(std::max(a, b));
-  return (lo << 32) | hi;
-}
-
-}  // namespace
-
 bool skip_pair(std::uint8_t gi, std::uint8_t gj) {
   return gi == gj && gi != static_cast<std::uint8_t>(Group::Free);
 }
 
-void ContactList::save_history(const Particles& p) {
-  const std::size_t np = size();
-  saved_.resize(np);
-  saved_index_.resize(np);
-#pragma omp parallel for schedule(static) if (np > parallel_min)
-  for (std::size_t k = 0; k < np; ++k) {
-    const std::uint64_t key = pair_key(p.id[i[k]], p.id[j[k]]);
-    saved_[k] = {key, ds[k], dmax[k]};
-    saved_index_[k] = {key, static_cast<std::uint32_t>(k)};
-  }
-  std::sort(saved_index_.begin(), saved_index_.end(), [](const KeyAt& a, const KeyAt& b) { return a.key < b.key; });
+void ContactList::keep_history() {
+  saved_istart_.swap(istart);
+  saved_j_.swap(j);
+  saved_ds_.swap(ds);
+  saved_dmax_.swap(dmax);
   saved_valid_ = true;
+}
+
+void ContactList::save_history(const std::vector<std::uint32_t>& order) {
+  keep_history();
+  saved_slot_ = order;
 }
 
 void ContactList::build(const Particles& p, const Box& box, const CellList& cells, double skin,
                         const ContactParams& cp) {
   const std::size_t n = p.size();
   if (n >= (std::size_t{1} << 32)) throw std::runtime_error("too many particles for 32-bit pair indices");
-  if (!saved_valid_) save_history(p);
+  if (!saved_valid_) {
+    keep_history();
+    saved_slot_.clear();
+  }
   saved_valid_ = false;
-  const auto& old = saved_;
-  const auto& index = saved_index_;
-  // The saved entry of key, or nullptr: first the few entries after the last one found
-  // (hint, per thread), else a binary search. Keys are unique, so the result does not
-  // depend on the way it was found.
-  auto find_saved = [&](std::uint64_t key, std::size_t& hint) -> const Saved* {
-    constexpr std::size_t window = 4;
-    for (std::size_t w = hint; w < hint + window && w < old.size(); ++w)
-      if (old[w].key == key) {
-        hint = w + 1;
-        return &old[w];
-      }
-    auto it = std::lower_bound(index.begin(), index.end(), key, [](const KeyAt& o, std::uint64_t v) { return o.key < v; });
-    if (it == index.end() || it->key != key) return nullptr;
-    hint = std::size_t{it->at} + 1;
-    return &old[it->at];
+  // A list saved for another particle count (none yet, or a hand-made one) carries nothing.
+  const bool have_saved = saved_istart_.size() == n + 1 && (saved_slot_.empty() || saved_slot_.size() == n);
+  const std::uint32_t* slot = saved_slot_.empty() ? nullptr : saved_slot_.data();
+  // The saved pair of the particles now at a and b, or -1.
+  auto find_saved = [&](std::uint32_t a, std::uint32_t b) -> std::int64_t {
+    if (!have_saved) return -1;
+    const std::uint32_t oa = slot ? slot[a] : a, ob = slot ? slot[b] : b;
+    const std::uint32_t lo = std::min(oa, ob), hi = std::max(oa, ob);
+    for (std::uint32_t k = saved_istart_[lo]; k < saved_istart_[lo + 1]; ++k)
+      if (saved_j_[k] == hi) return k;
+    return -1;
   };
 
   const double lx = box.lx(), ly = box.ly();
@@ -105,10 +93,7 @@ void ContactList::build(const Particles& p, const Box& box, const CellList& cell
   fy.assign(np, 0.0);
   fs.assign(np, 0.0);
   touching.assign(np, 0);
-#pragma omp parallel if (n > parallel_min)
-  {
-    std::size_t hint = 0;
-#pragma omp for schedule(static)
+#pragma omp parallel for schedule(static) if (n > parallel_min)
     for (std::size_t a = 0; a < n; ++a) {
       std::uint32_t k = istart[a];
       visit(static_cast<std::uint32_t>(a), [&](std::uint32_t b, std::int8_t ix, std::int8_t iy) {
@@ -119,17 +104,12 @@ void ContactList::build(const Particles& p, const Box& box, const CellList& cell
         const double ai = p.radius[a], aj = p.radius[b];
         kh[k] = Hertz::k_H(kh_material, ai, aj);
         pull[k] = cp.chi > 0.0 ? PaperAdhesion::pull(kh[k], PaperAdhesion::d0(cp.chi, ai, aj)) : 0.0;
-        if (const Saved* h = find_saved(pair_key(p.id[a], p.id[b]), hint)) {
-          ds[k] = h->ds;
-          dmax[k] = h->dmax;
-        } else {
-          ds[k] = 0.0;
-          dmax[k] = 0.0;
-        }
+        const std::int64_t h = find_saved(static_cast<std::uint32_t>(a), b);
+        ds[k] = h >= 0 ? saved_ds_[h] : 0.0;
+        dmax[k] = h >= 0 ? saved_dmax_[h] : 0.0;
         ++k;
       });
     }
-  }
 
   // Transposed index: pairs by j, in increasing pair order (counting sort).
   jstart.assign(n + 1, 0);

@@ -1,7 +1,7 @@
 #pragma once
 // Flat half list of candidate pairs (within a_i + a_j + skin), one entry per pair, with
-// the contact history stored beside it. History is keyed by particle ids, so it
-// survives rebuilds, spatial re-sorting and periodic wrap.
+// the contact history stored beside it. A rebuild finds each pair's history in the old
+// list through the particles' old slots, so it survives spatial re-sorting and wrap.
 #include <cstdint>
 #include <vector>
 
@@ -50,25 +50,20 @@ struct ContactList {
   // do nothing).
   void build(const Particles& p, const Box& box, const CellList& cells, double skin, const ContactParams& cp);
 
-  // Keys the current history by particle ids. Call before particles are reordered;
-  // build() calls it itself when it was not called since the last build.
-  void save_history(const Particles& p);
+  // Keeps the current history for the next build() across a reordering of the
+  // particles: the particle now at k was at order[k] (Particles::permute's order).
+  // build() keeps it itself when the particles were not reordered.
+  void save_history(const std::vector<std::uint32_t>& order);
 
  private:
-  struct Saved {
-    std::uint64_t key;
-    double ds, dmax;
-  };
-  struct KeyAt {
-    std::uint64_t key;
-    std::uint32_t at;  // position in saved_
-  };
-  // The pairs at the last save_history, in their list order (so that a rebuild, which
-  // lists nearly the same pairs in nearly the same order, finds most of them a few
-  // entries after the previous one), and their keys sorted, for the others.
-  std::vector<Saved> saved_;
-  std::vector<KeyAt> saved_index_;
+  // The list at the last save: its pairs by i (CSR over the slots of then) with their
+  // history, and the slot of then of each particle of now (empty: the same slots).
+  // A pair (a, b) of the new list was there as (min, max) of its old slots: a scan of
+  // that slot's few pairs finds it, with no search over the whole list.
+  std::vector<std::uint32_t> saved_istart_, saved_j_, saved_slot_;
+  std::vector<double> saved_ds_, saved_dmax_;
   bool saved_valid_ = false;
+  void keep_history();
 };
 
 }  // namespace crumble

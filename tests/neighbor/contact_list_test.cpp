@@ -1,6 +1,7 @@
 // Neighbour search against brute force, periodic wrap included; history carried.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 
 #include "neighbor/contact_list.hpp"
@@ -74,4 +75,44 @@ TEST(ContactList, HistorySurvivesRebuildSortAndWrap) {
   EXPECT_GT(cl2.size(), 10u);
   for (std::size_t k = 0; k < cl2.size(); ++k)
     EXPECT_EQ(cl2.ds[k], tag(e.p.id[cl2.i[k]], e.p.id[cl2.j[k]]));
+}
+
+// Two powders far apart swap places: their old pairs leave the list and new ones come in.
+// Every pair of the rebuilt list carries its history if it was listed before and starts
+// at zero if not, with the spatial sort (the particles reordered) and without it.
+TEST(ContactList, RebuildKeepsTheHistoryOfListedPairsOnlyWithAndWithoutSort) {
+  for (int sort_every : {1, 0}) {
+    Engine e;
+    random_packing(e, 12, 12, 1e-4, 0.2, 0.0, 5, true, 1.95);
+    e.cp = paper_contact(1.0, 0, 0);
+    e.set.skin = 2e-5;
+    e.set.dt = 1e-8;
+    e.set.sort_every = sort_every;
+    e.init();
+    auto& cl = e.contacts_mut();
+    std::map<std::pair<std::int64_t, std::int64_t>, double> before;
+    for (std::size_t k = 0; k < cl.size(); ++k) {
+      const auto key = std::minmax(e.p.id[cl.i[k]], e.p.id[cl.j[k]]);
+      cl.ds[k] = 1e-9 * static_cast<double>(key.first * 1000 + key.second + 1);
+      cl.dmax[k] = 2.0 * cl.ds[k];
+      before[key] = cl.ds[k];
+    }
+    const std::size_t a = 0, b = e.p.size() / 2 + 5;
+    std::swap(e.p.x[a], e.p.x[b]);
+    std::swap(e.p.y[a], e.p.y[b]);
+    const auto ids_before = e.p.id;
+    e.rebuild();
+    EXPECT_EQ(sort_every == 1, ids_before != e.p.id);
+    const auto& cl2 = e.contacts();
+    std::size_t kept = 0, fresh = 0;
+    for (std::size_t k = 0; k < cl2.size(); ++k) {
+      const auto it = before.find(std::minmax(e.p.id[cl2.i[k]], e.p.id[cl2.j[k]]));
+      const double want = it == before.end() ? 0.0 : it->second;
+      EXPECT_EQ(cl2.ds[k], want);
+      EXPECT_EQ(cl2.dmax[k], 2.0 * want);
+      ++(it == before.end() ? fresh : kept);
+    }
+    EXPECT_GT(fresh, 2u) << "sort_every " << sort_every;
+    EXPECT_GT(kept, cl2.size() / 2) << "sort_every " << sort_every;
+  }
 }
