@@ -68,6 +68,17 @@ void BM_Step(benchmark::State& st) {
 }
 BENCHMARK(BM_Step)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+// One neighbour-list rebuild (wrap, spatial sort, cells, pair list with its history,
+// packing) of the Delta = 3 packing system, as the real stages take it every ~100 steps.
+void BM_Rebuild(benchmark::State& st) {
+  static crumble::Engine e;
+  static bool made = false;
+  if (!made) crumble::make_packing_system(e, crumble::PackingSpec{}), made = true;
+  for (auto _ : st) e.rebuild();
+  st.counters["pairs"] = static_cast<double>(e.contacts().size());
+}
+BENCHMARK(BM_Rebuild)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 
 // Box counting of 40,000 touching discs filling a 200 x 200 hexagonal sample (the

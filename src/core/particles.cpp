@@ -1,5 +1,6 @@
 #include "core/particles.hpp"
 
+#include "core/reduce.hpp"
 #include "core/units.hpp"
 
 namespace crumble {
@@ -33,7 +34,9 @@ void Particles::add(double px, double py, double a, double pvx, double pvy, doub
 template <class T>
 static void apply_order(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vector<T>& tmp) {
   tmp.resize(v.size());
-  for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = v[order[k]];
+  const std::size_t n = order.size();
+#pragma omp parallel for schedule(static) if (n > parallel_min)
+  for (std::size_t k = 0; k < n; ++k) tmp[k] = v[order[k]];
   v.swap(tmp);
 }
 

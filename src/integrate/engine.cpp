@@ -43,12 +43,14 @@ void Engine::rebuild() {
   wrap_positions();
   const double cell = 2.0 * max_radius_ + set.skin;
   if (set.sort_every > 0 && rebuilds % set.sort_every == 0 && set.kernel == KernelKind::Fast) {
-    // Spatial sort: order powders by cell for locality; history follows by id.
+    // Spatial sort: order powders by cell for locality; the history follows the order.
     cells_.build(p, box, cell);
     p.permute(cells_.items);
     cl_.save_history(cells_.items);
+    cells_.follow_sort();
+  } else {
+    cells_.build(p, box, cell);
   }
-  cells_.build(p, box, cell);
   if (set.kernel == KernelKind::Fast) cl_.build(p, box, cells_, set.skin, cp);
   x0_ = p.x;
   y0_ = p.y;

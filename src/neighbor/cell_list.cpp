@@ -44,6 +44,13 @@ void CellList::build(const Particles& p, const Box& box, double min_size) {
   for (std::size_t i = 0; i < n; ++i) items[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
 }
 
+void CellList::follow_sort() {
+  std::vector<std::uint32_t> c(cell_of.size());
+  for (std::size_t k = 0; k < items.size(); ++k) c[k] = cell_of[items[k]];
+  cell_of.swap(c);
+  for (std::size_t k = 0; k < items.size(); ++k) items[k] = static_cast<std::uint32_t>(k);
+}
+
 int CellList::stencil(int c, bool periodic_y, int out[9]) const {
   const int cx = c % ncx, cy = c / ncx;
   int m = 0;

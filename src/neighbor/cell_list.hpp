@@ -12,6 +12,9 @@ class CellList {
  public:
   // Bins all particles into cells at least min_size wide.
   void build(const Particles& p, const Box& box, double min_size);
+  // The particles were just reordered by `items` (Particles::permute(items)): each keeps
+  // its cell, and items becomes 0, 1, ... The same lists as build() would make now.
+  void follow_sort();
 
   int ncx = 0, ncy = 0;
   double cw = 0, ch = 0;

@@ -111,13 +111,40 @@ void ContactList::build(const Particles& p, const Box& box, const CellList& cell
       });
     }
 
-  // Transposed index: pairs by j, in increasing pair order (counting sort).
+  // Transposed index: pairs by j, in increasing pair order. A counting sort in which
+  // each thread counts, then fills, its own consecutive share of the pairs: the same
+  // lists on any thread count.
   jstart.assign(n + 1, 0);
-  for (std::size_t k = 0; k < np; ++k) ++jstart[j[k] + 1];
-  for (std::size_t a = 0; a < n; ++a) jstart[a + 1] += jstart[a];
   jpairs.resize(np);
-  std::vector<std::uint32_t> fill(jstart.begin(), jstart.end() - 1);
-  for (std::size_t k = 0; k < np; ++k) jpairs[fill[j[k]]++] = static_cast<std::uint32_t>(k);
+  const int T = np > parallel_min ? omp_get_max_threads() : 1;
+  jfill_.assign(static_cast<std::size_t>(T) * n, 0);
+#pragma omp parallel num_threads(T)
+  {
+    const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t k0 = np * t / nt, k1 = np * (t + 1) / nt;
+    std::uint32_t* c = jfill_.data() + t * n;
+    for (std::size_t k = k0; k < k1; ++k) ++c[j[k]];
+#pragma omp barrier
+#pragma omp for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+      std::uint32_t s = 0;
+      for (std::size_t u = 0; u < nt; ++u) s += jfill_[u * n + a];
+      jstart[a + 1] = s;
+    }
+#pragma omp single
+    for (std::size_t a = 0; a < n; ++a) jstart[a + 1] += jstart[a];
+#pragma omp for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) {
+      std::uint32_t off = jstart[a];
+      for (std::size_t u = 0; u < nt; ++u) {
+        const std::uint32_t m = jfill_[u * n + a];
+        jfill_[u * n + a] = off;
+        off += m;
+      }
+    }
+    for (std::size_t k = k0; k < k1; ++k) jpairs[c[j[k]]++] = static_cast<std::uint32_t>(k);
+  }
 }
 
 }  // namespace crumble

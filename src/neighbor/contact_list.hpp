@@ -62,6 +62,7 @@ struct ContactList {
   // that slot's few pairs finds it, with no search over the whole list.
   std::vector<std::uint32_t> saved_istart_, saved_j_, saved_slot_;
   std::vector<double> saved_ds_, saved_dmax_;
+  std::vector<std::uint32_t> jfill_;  // scratch of the transposition: per thread, per particle
   bool saved_valid_ = false;
   void keep_history();
 };
