@@ -2,14 +2,18 @@
 """Scores of the fidelity screening (docs/fidelity.md) against the paper's claims.
 
 Usage: /usr/bin/python3 tools/screening_report.py [RUNS_DIR] [--design DIR] [--out FILE]
+       [--save-csv DIR]
 
 RUNS_DIR (default runs/screening) holds cfgN/<run>/summary.json made by
-tools/screening.sh from docs/fidelity/screening/cfgN.toml. For every design point
+tools/screening.sh from docs/fidelity/screening/cfgN.toml, or cfgN/runs.csv (one row
+per run, as --save-csv writes them: the runs' numbers kept small enough to commit,
+so that the report can be made again without the runs). For every design point
 it prints, as Markdown, the per-(chi, Delta) means and standard deviations over
 seeds, the scores of the paper's claims (a)-(f) and, over the 2^(7-4) design,
 each factor's main effect on each score (mean at + minus mean at -).
 """
 import argparse
+import csv
 import glob
 import json
 import math
@@ -64,15 +68,41 @@ def write_text(text, out):
             f.write(text)
 
 
+# What the report reads of each run (and --save-csv keeps).
+KEYS = ["fractal_dimension", "free_area_fraction", "six_contact_fraction", "crack_powders",
+        "fragments_min_cluster", "largest_fragment_fraction"]
+
+
 def read_runs(cfg_dir):
-    """{(chi, delta): [summary dicts over seeds]}."""
-    out = {}
+    """{(chi, delta): [summary dicts over seeds, in seed order]}."""
+    found = []
     for path in glob.glob(os.path.join(cfg_dir, "chi*_delta*_seed*", "summary.json")):
         m = re.search(r"chi([\d.]+)_delta([\d.]+)_seed(\d+)", path)
         with open(path) as f:
             j = json.load(f)
-        out.setdefault((float(m.group(1)), float(m.group(2))), []).append(j)
+        found.append((float(m.group(1)), float(m.group(2)), int(m.group(3)), j))
+    if not found and os.path.isfile(os.path.join(cfg_dir, "runs.csv")):
+        with open(os.path.join(cfg_dir, "runs.csv")) as f:
+            for row in csv.DictReader(f):
+                j = {k: float(row[k]) if row[k] not in ("", "nan") else None for k in KEYS}
+                found.append((float(row["chi"]), float(row["delta"]), int(row["seed"]), j))
+    out = {}
+    for chi, delta, seed, j in sorted(found, key=lambda t: t[:3]):
+        j["_seed"] = seed
+        out.setdefault((chi, delta), []).append(j)
     return out
+
+
+def save_csv(runs, path):
+    """The runs of one design point as runs.csv (chi, delta, seed, KEYS)."""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["chi", "delta", "seed"] + KEYS)
+        for (chi, delta), js in sorted(runs.items()):
+            for j in js:
+                w.writerow([f"{chi:g}", f"{delta:g}", j["_seed"]] +
+                           ["" if j.get(k) is None else repr(float(j[k])) for k in KEYS])
 
 
 def num(j, k):
@@ -132,6 +162,7 @@ def main(argv=None):
     ap.add_argument("runs_dir", nargs="?", default="runs/screening")
     ap.add_argument("--design", default="docs/fidelity/screening")
     ap.add_argument("--out", default="-")
+    ap.add_argument("--save-csv", metavar="DIR", help="also write DIR/cfgN/runs.csv, one row per run")
     a = ap.parse_args(argv)
     signs, sets = read_design(a.design)
     lines = []
@@ -140,6 +171,8 @@ def main(argv=None):
         runs = read_runs(os.path.join(a.runs_dir, cfg))
         if not runs:
             continue
+        if a.save_csv:
+            save_csv(runs, os.path.join(a.save_csv, cfg, "runs.csv"))
         chis = sorted({c for c, _ in runs})
         seeds = sorted({len(v) for v in runs.values()})
         lines.append(f"### {cfg}: " + " ".join(f"{f}{'+' if s > 0 else '-'}" for f, s in sorted(signs[cfg].items())))
