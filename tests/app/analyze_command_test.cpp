@@ -75,24 +75,10 @@ TEST(AnalyzeCommand, CrackReferenceOfAnotherStageEqualsTheRunWithIt) {
   const fs::path d = fs::temp_directory_path() / "crumble_analyze_reference";
   fs::remove_all(d);
   fs::create_directories(d);
-  std::ofstream(d / "case.toml") << R"(
-[sample]
-nx = 14
-ny = 14
-[[stage]]
-type = "compress"
-max_time = 0.002
-[[stage]]
-type = "relax"
-cycles = 0.5
-[[stage]]
-type = "fracture"
-max_strain = 0.06
-end = "strain"
-)";
+  const auto cs = crumble::test::short_case(d, "end = \"strain\"\n").string();
   const auto a = d / "a", b = d / "b";
-  ASSERT_EQ(sh("run " + (d / "case.toml").string() + " --out " + a.string()).code, 0);
-  ASSERT_EQ(sh("run " + (d / "case.toml").string() + " --out " + b.string() +
+  ASSERT_EQ(sh("run " + cs + " --out " + a.string()).code, 0);
+  ASSERT_EQ(sh("run " + cs + " --out " + b.string() +
                " --set analysis.crack_reference=relax").code, 0);
   const auto sa = slurp(a / "summary.json"), sb = slurp(b / "summary.json");
   ASSERT_GT(json_int(sb, "broken_contacts"), 0) << sb;

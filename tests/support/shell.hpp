@@ -65,9 +65,9 @@ inline std::filesystem::path scratch_dir(const std::string& prefix, const std::s
   return d;
 }
 
-// A short three-stage run of 14 x 14 powders (about a second) in DIR/run, made from
-// DIR/case.toml; returns the run directory. The run must succeed.
-inline std::filesystem::path short_run(const std::filesystem::path& dir) {
+// DIR/case.toml: three short stages of 14 x 14 powders (about a second), with `extra`
+// (TOML lines) added to the fracture stage; returns its path.
+inline std::filesystem::path short_case(const std::filesystem::path& dir, const std::string& extra = "") {
   std::ofstream(dir / "case.toml") << R"(
 [sample]
 nx = 14
@@ -81,9 +81,15 @@ cycles = 0.5
 [[stage]]
 type = "fracture"
 max_strain = 0.1
-)";
+)" << extra;
+  return dir / "case.toml";
+}
+
+// short_case's run in DIR/run; returns the run directory. The run must succeed.
+inline std::filesystem::path short_run(const std::filesystem::path& dir) {
+  const auto cs = short_case(dir);
   const auto run = dir / "run";
-  const auto r = crumble_cli("run " + (dir / "case.toml").string() + " --out " + run.string());
+  const auto r = crumble_cli("run " + cs.string() + " --out " + run.string());
   if (r.code != 0) throw std::runtime_error("short_run failed: " + r.out);
   return run;
 }
