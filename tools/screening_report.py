@@ -2,7 +2,7 @@
 """Scores of the fidelity screening (docs/fidelity.md) against the paper's claims.
 
 Usage: /usr/bin/python3 tools/screening_report.py [RUNS_DIR] [--design DIR] [--out FILE]
-       [--save-csv DIR]
+       [--save-csv DIR] [--chi 1,5]
 
 RUNS_DIR (default runs/screening) holds cfgN/<run>/summary.json made by
 tools/screening.sh from docs/fidelity/screening/cfgN.toml, or cfgN/runs.csv (one row
@@ -163,12 +163,16 @@ def main(argv=None):
     ap.add_argument("--design", default="docs/fidelity/screening")
     ap.add_argument("--out", default="-")
     ap.add_argument("--save-csv", metavar="DIR", help="also write DIR/cfgN/runs.csv, one row per run")
+    ap.add_argument("--chi", help="only these chi values, comma-separated (e.g. 1,5 while chi = 3 is still running)")
     a = ap.parse_args(argv)
+    only = {float(c) for c in a.chi.split(",")} if a.chi else None
     signs, sets = read_design(a.design)
     lines = []
     all_scores = {}
     for cfg in sorted(signs, key=lambda n: int(n[3:]) if n[3:].isdigit() else 99):
         runs = read_runs(os.path.join(a.runs_dir, cfg))
+        if only is not None:
+            runs = {k: v for k, v in runs.items() if k[0] in only}
         if not runs:
             continue
         if a.save_csv:

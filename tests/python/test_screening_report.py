@@ -44,3 +44,10 @@ def test_main_effect_and_csv_round_trip(tmp_path):
     assert "; seeds per point: [2]" in text
     assert (tmp_path / "kept" / "cfg2" / "runs.csv").read_text().count("\n") == 1 + 2 * 3 * 2
     assert report(tmp_path / "kept", "--design", design) == text
+
+
+def test_chi_filter_keeps_only_those_points(tmp_path):
+    design, runs = make(tmp_path)
+    text = report(runs, "--design", design, "--chi", "5")
+    rows = [l for l in text.splitlines() if l.startswith("| 5 | ") or l.startswith("| 1 | ")]
+    assert rows and all(l.startswith("| 5 | ") for l in rows)
