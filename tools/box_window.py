@@ -15,35 +15,21 @@ drawn with 8 pixels per diameter would. MIN_SIZE may list several values (one co
 each). Prints one row per run, then the mean ± sample standard deviation per (chi, Delta). Markdown on stdout or FILE.
 """
 import argparse
-import json
 import os
-import shutil
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from screening_report import write_text  # noqa: E402
 from sweep_report import ms  # noqa: E402
-
-FILES = ("config.toml", "summary.json", "log.txt", "checkpoint_end_fracture.bin")
+import reanalyze as tools_reanalyze  # noqa: E402
 
 
 def reanalyze(run, scratch, exe, min_size, min_occupancy):
     """One run through one window: (summary.json before, after)."""
-    with open(os.path.join(run, "summary.json")) as f:
-        base = json.load(f)
     dst = os.path.join(scratch, f"min{min_size:g}_occ{min_occupancy:g}", os.path.basename(os.path.normpath(run)))
-    os.makedirs(dst, exist_ok=True)
-    for fn in FILES:
-        if os.path.exists(os.path.join(run, fn)):
-            shutil.copy2(os.path.join(run, fn), os.path.join(dst, fn))
-    cmd = [exe, "analyze", dst, "--set", f"analysis.box_min_size={min_size}",
-           "--set", f"analysis.box_min_occupancy={min_occupancy}"]
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    if r.returncode != 0:
-        sys.exit(f"{' '.join(cmd)} failed ({r.returncode}):\n{r.stderr}")
-    with open(os.path.join(dst, "summary.json")) as f:
-        other = json.load(f)
+    base, other = tools_reanalyze.reanalyze(run, dst, exe, [f"analysis.box_min_size={min_size}",
+                                                            f"analysis.box_min_occupancy={min_occupancy}"],
+                                            checkpoints="checkpoint_end_fracture.bin")
     if other.get("crack_powders") != base.get("crack_powders"):
         sys.exit(f"{run}: the reanalysis found {other.get('crack_powders')} crack powders, "
                  f"summary.json {base.get('crack_powders')} (another build's analysis?)")

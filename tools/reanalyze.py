@@ -32,13 +32,14 @@ COLUMNS = [("crack_powders", "crack powders", "{:.0f}"), ("fractal_dimension", "
            ("crack_bottom_fraction", "lowest tenth", "{:.2f}")]
 
 
-def reanalyze(run, dst, exe, sets):
-    """summary.json of the run and of its copy reanalyzed with `sets`."""
+def reanalyze(run, dst, exe, sets, checkpoints="checkpoint_end_*.bin"):
+    """summary.json of the run and of its copy in dst (config, summary, log and the
+    checkpoints matching the glob `checkpoints`) reanalyzed with `sets`."""
     with open(os.path.join(run, "summary.json")) as f:
         base = json.load(f)
     os.makedirs(dst, exist_ok=True)
     for src in [os.path.join(run, fn) for fn in ("config.toml", "summary.json", "log.txt")] + \
-            sorted(glob.glob(os.path.join(run, "checkpoint_end_*.bin"))):
+            sorted(glob.glob(os.path.join(run, checkpoints))):
         if os.path.exists(src):
             shutil.copy2(src, os.path.join(dst, os.path.basename(src)))
     cmd = [exe, "analyze", dst] + [x for s in sets for x in ("--set", s)]

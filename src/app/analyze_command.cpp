@@ -39,7 +39,8 @@ std::vector<IdPair> contacts_with_layers_of(Engine& ref, const Particles& now) {
 
 int analyze_command(const std::string& dir, const std::vector<std::string>& sets) {
   ParamSet ps;
-  std::string reference_checkpoint;  // non-empty: the initial network is read from it
+  std::string reference_checkpoint;  // non-empty: the initial network is read from it ...
+  std::vector<IdPair> reference;     // ... and is this
   try {
     const auto cfg = fs::path(dir) / "config.toml";
     if (!fs::exists(cfg)) throw ConfigError(fmt::format("{}: no config.toml (not a run directory)", dir));
@@ -60,8 +61,10 @@ int analyze_command(const std::string& dir, const std::vector<std::string>& sets
     }
     Log quiet;  // verify the checkpoints before anything in the directory changes
     quiet.quiet = true;
-    Experiment::load(ps, dir, "checkpoint_end_fracture.bin", quiet);
-    if (!reference_checkpoint.empty()) Experiment::load(ps, dir, reference_checkpoint, quiet);
+    auto checked = Experiment::load(ps, dir, "checkpoint_end_fracture.bin", quiet);
+    if (!reference_checkpoint.empty())
+      reference = contacts_with_layers_of(Experiment::load(ps, dir, reference_checkpoint, quiet).engine(),
+                                          checked.engine().p);
   } catch (const ConfigError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return 2;
@@ -74,10 +77,7 @@ int analyze_command(const std::string& dir, const std::vector<std::string>& sets
     log.info("crumble {} analyze {}{}", CRUMBLE_VERSION, dir, sets.empty() ? "" : fmt::format(" --set {}", fmt::join(sets, " --set ")));
     auto x = Experiment::load(ps, dir, "checkpoint_end_fracture.bin", log);
     if (!reference_checkpoint.empty()) {
-      Log quiet;
-      quiet.quiet = true;
-      auto ref = Experiment::load(ps, dir, reference_checkpoint, quiet);
-      x.set_initial_contacts(contacts_with_layers_of(ref.engine(), x.engine().p));
+      x.set_initial_contacts(std::move(reference));
       log.info("initial contacts for the crack analysis: those of {} (analysis.crack_reference = \"{}\")",
                reference_checkpoint, ps.text("analysis.crack_reference"));
     }
