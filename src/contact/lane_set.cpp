@@ -7,6 +7,7 @@
 #include <string>
 
 #include "contact/pair_block.hpp"
+#include "integrate/kick.hpp"
 
 namespace crumble {
 
@@ -87,6 +88,14 @@ std::string lane_set_name(LaneSet s) {
       return "scalar";
     default:
       return "unknown";
+  }
+}
+
+KickFn kick_fn(bool drift) {
+  switch (lane_set()) {
+    case LaneSet::AVX512: return pick_kick_avx512(drift);
+    case LaneSet::AVX2: return pick_kick_avx2(drift);
+    default: return pick_kick_scalar(drift);
   }
 }
 

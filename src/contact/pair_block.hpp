@@ -48,6 +48,13 @@ BlockFn pick_block_scalar(const ContactParams& cp);
 BlockFn pick_block_avx2(const ContactParams& cp);
 BlockFn pick_block_avx512(const ContactParams& cp);
 
+// Each lane set's half kick (integrate/kick.hpp), or nullptr like pick_block_*.
+struct KickDrift;
+using KickFn = int (*)(const KickDrift&, std::size_t, std::size_t);
+KickFn pick_kick_scalar(bool drift);
+KickFn pick_kick_avx2(bool drift);
+KickFn pick_kick_avx512(bool drift);
+
 // The lane sets this build and this CPU can both run, narrowest first.
 std::vector<LaneSet> available_lane_sets();
 // The set the pair loop uses: the widest available, or CRUMBLE_LANES's choice if it is

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "contact/pair_block.hpp"
+#include "integrate/kick.hpp"
 
 // GCC 12 warns that the undefined pass-through operand of the AVX-512 shuffle intrinsics
 // "may be used uninitialized" (it is not used: no mask).
@@ -333,6 +334,10 @@ template <class Adh, BranchRule B, FrictionCap C>
 }  // namespace
 
 #ifdef CRUMBLE_KERNEL_BUILT
+namespace {
+#include "integrate/kick_lanes.inc"
+}  // namespace
+
 template <class Adh>
 BlockFn pick(const ContactParams& cp) {
   return dispatch_law(cp, []<BranchRule B, FrictionCap C>() -> BlockFn { return &pair_block<Adh, B, C>; });
@@ -340,6 +345,15 @@ BlockFn pick(const ContactParams& cp) {
 #endif
 
 }  // namespace CRUMBLE_ISA_NS
+
+KickFn CRUMBLE_PICK_KICK_NAME(bool drift) {
+#ifdef CRUMBLE_KERNEL_BUILT
+  return drift ? &CRUMBLE_ISA_NS::kick_lanes<true> : &CRUMBLE_ISA_NS::kick_lanes<false>;
+#else
+  (void)drift;
+  return nullptr;
+#endif
+}
 
 BlockFn CRUMBLE_PICK_NAME(const ContactParams& cp) {
 #ifdef CRUMBLE_KERNEL_BUILT

@@ -2,4 +2,5 @@
 #define CRUMBLE_KERNEL_ISA 0
 #define CRUMBLE_ISA_NS isa_scalar
 #define CRUMBLE_PICK_NAME pick_block_scalar
+#define CRUMBLE_PICK_KICK_NAME pick_kick_scalar
 #include "contact/pair_block.inc"
