@@ -123,7 +123,10 @@ def ms(v):
         return "-"
     if len(v) == 1:
         return f"{v[0]:.3g}"
-    return f"{statistics.fmean(v):.3g} ± {statistics.stdev(v):.2g}"
+    m = statistics.fmean(v)
+    if abs(m) < 1e-12 * max(abs(x) for x in v):  # a mean of 0 in exact arithmetic, not -7e-17
+        m = 0.0
+    return f"{m:.3g} ± {statistics.stdev(v):.2g}"
 
 
 def scores(runs, chis):
