@@ -222,7 +222,7 @@ std::string to_toml_literal(const ParamValue& v) {
       return o + "\"";
     }
     std::string operator()(const std::array<double, 2>& a) const {
-      return "[" + (*this)(a[0]) + ", " + (*this)(a[1]) + "]";
+      return fmt::format("[{}, {}]", (*this)(a[0]), (*this)(a[1]));
     }
   };
   return std::visit(V{}, v);
