@@ -3,7 +3,7 @@
 the layers before and after the relaxation. The table of docs/results/paper_200x200/.
 
 Usage: /usr/bin/python3 tools/paper_report.py RUN_DIR... [--window 0.04] [--growth 0.02]
-       [--slab 2] [--out FILE]
+       [--slab 2] [--means] [--out FILE]
 
 Per run: Delta and seed (summary.json's parameters), the relaxation's cycles (config.toml), S_f and the
 six-contact fraction after the relaxation (summary.json); then, from
@@ -16,12 +16,15 @@ tenth ('-' for rows of builds before that column); then the area fraction of the
 slab from the bottom and from the top (beside the black and the gray layer; SLAB mean
 diameters thick, tools/density_profile.py) after compression and after relaxation, and
 the bulk after relaxation, from snapshots/end_compress_*.dump and end_relax_*.dump
-('-' without them). Markdown on stdout or FILE.
+('-' without them). With --means, a second table: per Delta, the mean ± standard
+deviation over its runs (seeds) of the packing and of the fracture at the default end.
+Markdown on stdout or FILE.
 """
 import argparse
 import glob
 import json
 import os
+import statistics
 import sys
 import tomllib
 
@@ -67,12 +70,37 @@ def cell(v, fmt="{:.3f}"):
     return "-" if v is None or v != v else fmt.format(v)
 
 
+MEANS = [("S_f", "{:.4f}", "{:.4f}"), ("six-contact", "{:.2f}", "{:.2f}"), ("D_f", "{:.2f}", "{:.2f}"),
+         ("crack powders", "{:,.0f}", "{:,.0f}"), ("share in the lowest tenth", "{:.2f}", "{:.2f}"),
+         ("fragments >= 7", "{:.0f}", "{:.0f}"), ("largest piece", "{:.2f}", "{:.2f}")]
+
+
+def means_table(by_delta):
+    """Markdown: one row per Delta, mean ± sd (n - 1) of each MEANS column over its runs."""
+    L = ["| Delta | runs | " + " | ".join(m[0] for m in MEANS) + " |", "| --- | --- |" + " --- |" * len(MEANS)]
+    for delta in sorted(by_delta, key=float):
+        runs = by_delta[delta]
+        cells = []
+        for k, (name, fm, fs) in enumerate(MEANS):
+            v = [r[k] for r in runs if r[k] is not None and r[k] == r[k]]
+            if not v:
+                cells.append("-")
+            elif len(v) == 1:
+                cells.append(fm.format(v[0]))
+            else:
+                cells.append(f"{fm.format(statistics.fmean(v))} ± {fs.format(statistics.stdev(v))}"
+                             + ("" if len(v) == len(runs) else f" ({len(v)} runs)"))
+        L.append(f"| {delta} | {len(runs)} | " + " | ".join(cells) + " |")
+    return L
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("runs", nargs="+")
     ap.add_argument("--window", type=float, default=0.04)
     ap.add_argument("--growth", type=float, default=0.02)
     ap.add_argument("--slab", type=float, default=2.0)
+    ap.add_argument("--means", action="store_true", help="also the mean ± sd per Delta over its runs")
     ap.add_argument("--out")
     a = ap.parse_args(argv)
     if a.window <= 0 or a.growth < 0 or a.slab <= 0:
@@ -80,6 +108,7 @@ def main(argv=None):
     L = ["| run | Delta | seed | cycles | S_f | six-contact | end strain | crack powders | D_f | fragments >= 7 | "
          "bottom / top tenth | black side: compressed -> relaxed | gray side: compressed -> relaxed | bulk relaxed |",
          "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    by_delta = {}
     for run in a.runs:
         sp, pp = os.path.join(run, "summary.json"), os.path.join(run, "fracture_progress.csv")
         if not os.path.exists(sp) or not os.path.exists(pp):
@@ -102,6 +131,12 @@ def main(argv=None):
                  f"{fnum(r['fractal_dimension']):.3f} | {int(fnum(r['fragments_min_cluster']))} | "
                  f"{share(r, 'crack_bottom_fraction')} / {share(r, 'crack_top_fraction')} | {black} | {gray} | "
                  f"{cell(x and x[2])} |")
+        by_delta.setdefault(str(par.get("sample.delta", "-")), []).append(  # MEANS' columns (nan: not known)
+            (s.get("free_area_fraction"), s.get("six_contact_fraction"), fnum(r["fractal_dimension"]),
+             fnum(r["crack_powders"]), fnum(r.get("crack_bottom_fraction")), fnum(r["fragments_min_cluster"]),
+             fnum(r.get("largest_fragment_fraction"))))
+    if a.means:
+        L += ["", "Over the runs of each Delta (mean ± standard deviation):", ""] + means_table(by_delta)
     write_text("\n".join(L) + "\n", a.out)
 
 

@@ -65,3 +65,20 @@ def test_rows(tmp_path):
 def test_errors(tmp_path):
     r = subprocess.run([sys.executable, SCRIPT, str(tmp_path)], capture_output=True, text=True)
     assert r.returncode != 0 and "not a finished run directory" in r.stderr
+
+
+def test_means(tmp_path):
+    # two seeds of one Delta: saturated at strain 0.07 with 300 crack powders, and at 0.05 with 100
+    make_run(tmp_path / "a", [0, 100, 200, 300, 300, 300, 300, 300])
+    make_run(tmp_path / "b", [0, 100, 100, 100, 100, 100])
+    out = subprocess.run([sys.executable, SCRIPT, "--means", str(tmp_path / "a"), str(tmp_path / "b")],
+                         capture_output=True, text=True, check=True).stdout
+    assert table(out.split("\n\n")[0])["b"][5:7] == ["0.05 (limit)", "100"]
+    means = out.split("mean ± standard deviation")[1]
+    row = next(l for l in means.splitlines() if l.startswith("| 1.4 |"))
+    c = [x.strip() for x in row.strip("|").split("|")]
+    assert c[:4] == ["1.4", "2", "0.0951 ± 0.0000", "0.25 ± 0.00"]
+    assert c[4] == "1.06 ± 0.01"  # D_f 1 + 0.01 k at k = 7 and 5
+    assert c[5] == "200 ± 141"  # 300 and 100
+    assert c[6] == "0.60 ± 0.14"  # bottom shares 0.7 and 0.5
+    assert c[7] == "7 ± 1" and c[8] == "0.99 ± 0.00"  # fragments 8 and 6
