@@ -24,7 +24,6 @@ import argparse
 import glob
 import json
 import os
-import statistics
 import sys
 import tomllib
 
@@ -32,6 +31,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from density_profile import slab_profile  # noqa: E402
 from readings_report import fnum, read_progress, row_at  # noqa: E402
 from screening_report import write_text  # noqa: E402
+from sweep_report import ms  # noqa: E402
 from window_report import share  # noqa: E402
 
 
@@ -70,9 +70,8 @@ def cell(v, fmt="{:.3f}"):
     return "-" if v is None or v != v else fmt.format(v)
 
 
-MEANS = [("S_f", "{:.4f}", "{:.4f}"), ("six-contact", "{:.2f}", "{:.2f}"), ("D_f", "{:.2f}", "{:.2f}"),
-         ("crack powders", "{:,.0f}", "{:,.0f}"), ("share in the lowest tenth", "{:.2f}", "{:.2f}"),
-         ("fragments >= 7", "{:.0f}", "{:.0f}"), ("largest piece", "{:.2f}", "{:.2f}")]
+MEANS = [("S_f", "{:.4f}"), ("six-contact", "{:.2f}"), ("D_f", "{:.2f}"), ("crack powders", "{:,.0f}"),
+         ("share in the lowest tenth", "{:.2f}"), ("fragments >= 7", "{:.0f}"), ("largest piece", "{:.2f}")]
 
 
 def means_table(by_delta):
@@ -81,15 +80,9 @@ def means_table(by_delta):
     for delta in sorted(by_delta, key=float):
         runs = by_delta[delta]
         cells = []
-        for k, (name, fm, fs) in enumerate(MEANS):
-            v = [r[k] for r in runs if r[k] is not None and r[k] == r[k]]
-            if not v:
-                cells.append("-")
-            elif len(v) == 1:
-                cells.append(fm.format(v[0]))
-            else:
-                cells.append(f"{fm.format(statistics.fmean(v))} ± {fs.format(statistics.stdev(v))}"
-                             + ("" if len(v) == len(runs) else f" ({len(v)} runs)"))
+        for k, (_, fmt) in enumerate(MEANS):
+            v = [r[k] for r in runs if r[k] is not None and r[k] == r[k]]  # nan: not known
+            cells.append(ms(v, fmt) + ("" if len(v) in (0, 1, len(runs)) else f" ({len(v)} runs)"))
         L.append(f"| {delta} | {len(runs)} | " + " | ".join(cells) + " |")
     return L
 

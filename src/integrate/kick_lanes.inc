@@ -1,6 +1,7 @@
 // kick_range (integrate/kick.hpp) for one lane set: included by contact/pair_block.inc
 // inside its lane set's namespace, so that each copy is compiled for its instruction set
-// and no inline function is shared between them.
+// and no inline function is shared between them. Loads and stores go through that
+// file's Lanes, as the pair loop's do.
 // Engine::kick's arithmetic for the powders [i0, i1); with Drift also the drift, the
 // packed copy and whether any powder moved more than sqrt(lim) from (X0, Y0). 8 powders
 // at a time with AVX-512, 4 with AVX2 (masked at the end: the same arithmetic for every
@@ -14,21 +15,14 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
-// 8 powders from i on (the lanes in m; all 8 when Full, which only changes the loads and
-// stores, not the arithmetic). Returns whether one moved too far (Drift).
+// 8 powders from l.k on (the pair loop's Lanes: all 8 when Full, which only changes the
+// loads and stores, not the arithmetic). Returns whether one moved too far (Drift).
 template <bool Drift, bool Full>
-[[gnu::always_inline]] inline bool kick8(const KickDrift& q, std::size_t i, __mmask8 m) {
-  auto ld = [&](const double* a) -> V8d {
-    if constexpr (Full) return _mm512_loadu_pd(a + i);
-    return _mm512_maskz_loadu_pd(m, a + i);
-  };
-  auto st = [&](double* a, V8d v) {
-    if constexpr (Full) {
-      _mm512_storeu_pd(a + i, v.v);
-    } else {
-      _mm512_mask_storeu_pd(a + i, m, v.v);
-    }
-  };
+[[gnu::always_inline]] inline bool kick8(const KickDrift& q, const Lanes<Full>& l) {
+  const std::size_t i = l.k;
+  const __mmask8 m = l.m;
+  auto ld = [&](const double* a) { return l.load(a); };
+  auto st = [&](double* a, V8d v) { l.store(a, v); };
   const V8d zero(0.0);
   const __m128i g = Full ? _mm_loadl_epi64(reinterpret_cast<const __m128i*>(q.G + i)) : _mm_maskz_loadu_epi8(m, q.G + i);
   const M8 free{static_cast<__mmask8>(_mm_cmpeq_epi8_mask(g, _mm_set1_epi8(static_cast<char>(Group::Free))))};
@@ -67,9 +61,9 @@ template <bool Drift, bool Full>
                             _mm512_shuffle_f64x2(u1, u5, 0x88), _mm512_shuffle_f64x2(u3, u7, 0x88),
                             _mm512_shuffle_f64x2(u0, u4, 0xdd), _mm512_shuffle_f64x2(u2, u6, 0xdd),
                             _mm512_shuffle_f64x2(u1, u5, 0xdd), _mm512_shuffle_f64x2(u3, u7, 0xdd)};
-    for (unsigned l = 0; l < 8; ++l)
-      if (Full || ((m >> l) & 1u)) _mm512_store_pd(&q.P[i + l].x, row[l]);
-    return any(Full ? far : far & M8{m});
+    for (unsigned u = 0; u < 8; ++u)
+      if (Full || ((m >> u) & 1u)) _mm512_store_pd(&q.P[i + u].x, row[u]);
+    return any(Full ? far : far & l.valid());
   }
 }
 
@@ -77,8 +71,8 @@ template <bool Drift>
 int kick_lanes(const KickDrift& q, std::size_t i0, std::size_t i1) {
   bool over = false;
   std::size_t i = i0;
-  for (; i + 8 <= i1; i += 8) over |= kick8<Drift, true>(q, i, 0xff);
-  if (i < i1) over |= kick8<Drift, false>(q, i, static_cast<__mmask8>((1u << (i1 - i)) - 1u));
+  for (; i + 8 <= i1; i += 8) over |= kick8<Drift, true>(q, Lanes<true>::at(i));
+  if (i < i1) over |= kick8<Drift, false>(q, Lanes<false>::at(i, i1 - i));
   return over ? 1 : 0;
 }
 
@@ -87,24 +81,15 @@ int kick_lanes(const KickDrift& q, std::size_t i0, std::size_t i1) {
 #endif
 #elif defined(CRUMBLE_AVX2)
 
-// 4 powders from i on (the first nv; all 4 when Full): kick8's arithmetic on V4d.
+// 4 powders from l.k on (the first l.nv; all 4 when Full): kick8's arithmetic on V4d.
 template <bool Drift, bool Full>
-[[gnu::always_inline]] inline bool kick4(const KickDrift& q, std::size_t i, std::size_t nv) {
-  const __m256i m = _mm256_cmpgt_epi64(_mm256_set1_epi64x(static_cast<long long>(nv)), _mm256_set_epi64x(3, 2, 1, 0));
-  auto ld = [&](const double* a) -> V4d {
-    if constexpr (Full) return _mm256_loadu_pd(a + i);
-    return _mm256_maskload_pd(a + i, m);
-  };
-  auto st = [&](double* a, V4d v) {
-    if constexpr (Full) {
-      _mm256_storeu_pd(a + i, v.v);
-    } else {
-      _mm256_maskstore_pd(a + i, m, v.v);
-    }
-  };
+[[gnu::always_inline]] inline bool kick4(const KickDrift& q, const Lanes<Full>& l) {
+  const std::size_t i = l.k, nv = l.nv;
+  auto ld = [&](const double* a) { return l.load(a); };
+  auto st = [&](double* a, V4d v) { l.store(a, v); };
   const V4d zero(0.0);
   std::uint8_t gb[4] = {0, 0, 0, 0};
-  for (std::size_t l = 0; l < (Full ? 4 : nv); ++l) gb[l] = q.G[i + l];
+  for (std::size_t u = 0; u < nv; ++u) gb[u] = q.G[i + u];
   std::int32_t g4;
   __builtin_memcpy(&g4, gb, 4);
   const __m256i g = _mm256_cvtepu8_epi64(_mm_cvtsi32_si128(g4));
@@ -128,7 +113,7 @@ template <bool Drift, bool Full>
     st(q.X, x);
     st(q.Y, y);
     const V4d ex = x - ld(q.X0), ey = y - ld(q.Y0);
-    const M4 far = (ex * ex + ey * ey > q.lim) & M4{_mm256_castsi256_pd(m)};
+    const M4 far = (ex * ex + ey * ey > q.lim) & l.valid();
     // The packed lines: (x, y, vx, vy) by a 4x4 transpose, (wr, r, 0, 0) by a 4x2 one.
     const V4d r = ld(q.R);
     const V4d wr = w1 * r;
@@ -140,9 +125,9 @@ template <bool Drift, bool Full>
                            _mm256_permute2f128_pd(t0, t2, 0x31), _mm256_permute2f128_pd(t1, t3, 0x31)};
     const __m256d hi[4] = {_mm256_permute2f128_pd(u0, z, 0x20), _mm256_permute2f128_pd(u1, z, 0x20),
                            _mm256_permute2f128_pd(u0, z, 0x31), _mm256_permute2f128_pd(u1, z, 0x31)};
-    for (std::size_t l = 0; l < (Full ? 4 : nv); ++l) {
-      _mm256_store_pd(&q.P[i + l].x, lo[l]);
-      _mm256_store_pd(&q.P[i + l].x + 4, hi[l]);
+    for (std::size_t u = 0; u < nv; ++u) {
+      _mm256_store_pd(&q.P[i + u].x, lo[u]);
+      _mm256_store_pd(&q.P[i + u].x + 4, hi[u]);
     }
     return any(far);
   }
@@ -152,8 +137,8 @@ template <bool Drift>
 int kick_lanes(const KickDrift& q, std::size_t i0, std::size_t i1) {
   bool over = false;
   std::size_t i = i0;
-  for (; i + 4 <= i1; i += 4) over |= kick4<Drift, true>(q, i, 4);
-  if (i < i1) over |= kick4<Drift, false>(q, i, i1 - i);
+  for (; i + 4 <= i1; i += 4) over |= kick4<Drift, true>(q, Lanes<true>::at(i));
+  if (i < i1) over |= kick4<Drift, false>(q, Lanes<false>::at(i, i1 - i));
   return over ? 1 : 0;
 }
 
