@@ -55,6 +55,18 @@ std::string literal(const toml::node& n) {
   return ss.str();
 }
 
+// An integer key in [lo, hi]; a float, a string or a number out of range is the config's error (the cast of
+// a float like 1e49 to int would be undefined).
+int whole_number(const toml::table& t, const std::string& key, int fallback, long lo, long hi, const std::string& src) {
+  const auto* n = t.get(key);
+  if (!n) return fallback;
+  const auto* i = n->as_integer();
+  if (!i || i->get() < lo || i->get() > hi)
+    throw ConfigError(fmt::format("{}:{}: {} = {} must be a whole number in [{}, {}]", src, n->source().begin.line, key,
+                                  literal(*n), lo, hi));
+  return static_cast<int>(i->get());
+}
+
 // The top-level numeric value of "key" in a summary.json written by crumble ("" if absent or null).
 std::string json_value(const std::string& text, const std::string& key) {
   const std::string k = "\"" + key + "\": ";
@@ -125,11 +137,8 @@ SweepPlan load_sweep(const std::string& path, const std::string& out_override) {
       throw ConfigError(fmt::format("{}: seed {} must be a whole number in [0, 9e18]", path, s));
   for (double d : deltas)
     if (d < 0 || d > 30) throw ConfigError(fmt::format("{}: delta = {} is out of range [0, 30] %", path, d));
-  plan.threads_per_run = static_cast<int>(t["threads_per_run"].value_or(1));
-  plan.parallel = static_cast<int>(t["parallel"].value_or(0));
-  if (plan.threads_per_run < 1 || plan.threads_per_run > 1024)
-    throw ConfigError(fmt::format("{}: threads_per_run = {} must be in [1, 1024]", path, plan.threads_per_run));
-  if (plan.parallel < 0) throw ConfigError(fmt::format("{}: parallel = {} must be >= 0", path, plan.parallel));
+  plan.threads_per_run = whole_number(t, "threads_per_run", 1, 1, 1024, path);
+  plan.parallel = whole_number(t, "parallel", 0, 0, 4096, path);  // 0: as many runs as the cores allow
   if (const auto* s = t["set"].as_table())
     for (auto&& [k, v] : *s) {
       const std::string key(k.str());

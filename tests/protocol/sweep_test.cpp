@@ -220,3 +220,32 @@ TEST(Sweep, ABaseOrFromNameTheSystemRefusesIsAConfigError) {
                                          "chi = [1.0]\ndelta = [0.0]\n";
   EXPECT_THROW(crumble::load_sweep((d / "long_from.toml").string(), (d / "o").string()), crumble::ConfigError);
 }
+
+// threads_per_run and parallel are whole numbers in their ranges: a float (cast to int it
+// would be undefined past the range of int, found by fuzz_sweep), a string or a number
+// out of range is an error that names the key and the range.
+TEST(Sweep, ACountThatIsNotAWholeNumberInRangeIsAConfigError) {
+  const auto d = setup("counts");
+  auto message = [&](const std::string& line) -> std::string {
+    std::ofstream(d / "c.toml") << "base = \"base.toml\"\nchi = [1.0]\ndelta = [0.0]\n" << line << "\n";
+    try {
+      crumble::load_sweep((d / "c.toml").string(), (d / "o").string());
+    } catch (const crumble::ConfigError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_NE(message("threads_per_run = 1.2e49").find("threads_per_run = 1.2e+49 must be a whole number in [1, 1024]"),
+            std::string::npos) << message("threads_per_run = 1.2e49");
+  EXPECT_NE(message("threads_per_run = 2.5").find("whole number in [1, 1024]"), std::string::npos);
+  EXPECT_NE(message("threads_per_run = 0").find("threads_per_run = 0 must be"), std::string::npos);
+  EXPECT_NE(message("threads_per_run = \"4\"").find("threads_per_run = 4 must be"), std::string::npos);
+  EXPECT_NE(message("parallel = -1").find("parallel = -1 must be a whole number in [0, 4096]"), std::string::npos);
+  EXPECT_NE(message("parallel = 9999999999").find("parallel = 9999999999 must be"), std::string::npos);
+  const auto ok = [&] {
+    std::ofstream(d / "c.toml") << "base = \"base.toml\"\nchi = [1.0]\ndelta = [0.0]\nthreads_per_run = 3\nparallel = 2\n";
+    return crumble::load_sweep((d / "c.toml").string(), (d / "o").string());
+  }();
+  EXPECT_EQ(ok.threads_per_run, 3);
+  EXPECT_EQ(ok.parallel, 2);
+}
