@@ -59,14 +59,17 @@ void BM_ForcePass(benchmark::State& st) {
 }
 BENCHMARK(BM_ForcePass)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
-// Whole steps (kick + drift + rebuild check, force pass + kick).
+// Whole steps (kick + drift + rebuild check, force pass + kick), chi = first argument;
+// second argument 1: with the look-ahead (one pass over the powders per step), as runs take them.
 void BM_Step(benchmark::State& st) {
   auto& e = system_for(static_cast<double>(st.range(0)));
-  for (auto _ : st) e.step();
+  const bool ahead = st.range(1) != 0;
+  for (auto _ : st) e.step(ahead);
+  e.drop_ahead();
   st.counters["particle_steps_per_s"] =
       benchmark::Counter(static_cast<double>(e.p.size()) * st.iterations(), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Step)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Step)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMillisecond);
 
 // One neighbour-list rebuild (wrap, spatial sort, cells, pair list with its history,
 // packing) of the Delta = 3 packing system, as the real stages take it every ~100 steps.

@@ -99,6 +99,14 @@ KickFn kick_fn(bool drift) {
   }
 }
 
+PassFn pass_fn(bool ahead) {
+  switch (lane_set()) {
+    case LaneSet::AVX512: return pick_pass_avx512(ahead);
+    case LaneSet::AVX2: return pick_pass_avx2(ahead);
+    default: return pick_pass_scalar(ahead);
+  }
+}
+
 int lane_width(LaneSet s) { return s == LaneSet::AVX512 ? 8 : s == LaneSet::AVX2 ? 4 : 1; }
 
 }  // namespace crumble

@@ -14,15 +14,10 @@
 
 namespace crumble {
 
-// What the pair loop reads and writes: raw pointers into the particles and the pair list.
+// What the pair loop reads and writes: the powders' packed lines and raw pointers into the
+// pair list.
 struct PairData {
   const PackedParticle* P;
-  const double* X;
-  const double* Y;
-  const double* VX;
-  const double* VY;
-  const double* W;
-  const double* R;
   const std::uint32_t* I;
   const std::uint32_t* J;
   const std::int8_t* IMX;
@@ -54,6 +49,12 @@ using KickFn = int (*)(const KickDrift&, std::size_t, std::size_t);
 KickFn pick_kick_scalar(bool drift);
 KickFn pick_kick_avx2(bool drift);
 KickFn pick_kick_avx512(bool drift);
+// Each lane set's kick of the force pass (integrate/kick.hpp), or nullptr likewise.
+struct PassKick;
+using PassFn = int (*)(const PassKick&, std::size_t, std::size_t);
+PassFn pick_pass_scalar(bool ahead);
+PassFn pick_pass_avx2(bool ahead);
+PassFn pick_pass_avx512(bool ahead);
 
 // The lane sets this build and this CPU can both run, narrowest first.
 std::vector<LaneSet> available_lane_sets();

@@ -27,9 +27,10 @@ namespace {
 
 // Loads the packed lines of powders idx[0..8) and transposes them into one vector per
 // field: 8 loads and 22 shuffles instead of 6 gathers of 8 doubles, which cost about
-// four times as much here.
+// four times as much here. (w: omega too, for the force pass's kick.)
 [[gnu::always_inline]] inline void load_packed(const PackedParticle* __restrict P, const std::uint32_t* idx,
-                                               V8d& x, V8d& y, V8d& vx, V8d& vy, V8d& wr, V8d& r) {
+                                               V8d& x, V8d& y, V8d& vx, V8d& vy, V8d& wr, V8d& r,
+                                               V8d* w = nullptr) {
   const __m512d r0 = _mm512_load_pd(&P[idx[0]].x), r1 = _mm512_load_pd(&P[idx[1]].x);
   const __m512d r2 = _mm512_load_pd(&P[idx[2]].x), r3 = _mm512_load_pd(&P[idx[3]].x);
   const __m512d r4 = _mm512_load_pd(&P[idx[4]].x), r5 = _mm512_load_pd(&P[idx[5]].x);
@@ -50,6 +51,7 @@ namespace {
   y = _mm512_shuffle_f64x2(u2, u6, 0x88);
   r = _mm512_shuffle_f64x2(u2, u6, 0xdd);
   vy = _mm512_shuffle_f64x2(u3, u7, 0x88);
+  if (w != nullptr) *w = _mm512_shuffle_f64x2(u1, u5, 0xdd);
 }
 
 // Loads and stores of W pairs from k on: plain when Full, masked to the first nv lanes
@@ -98,9 +100,11 @@ struct Lanes {
 #elif defined(CRUMBLE_AVX2)
 
 // Loads the packed lines of powders idx[0..4) as two halves each, (x, y, vx, vy) and
-// (wr, r, -, -), and transposes them into one vector per field (4x4 and 4x2 transposes).
+// (wr, r, w, -), and transposes them into one vector per field (4x4 and 4x2 transposes;
+// w: omega too, for the force pass's kick).
 [[gnu::always_inline]] inline void load_packed(const PackedParticle* __restrict P, const std::uint32_t* idx,
-                                               V4d& x, V4d& y, V4d& vx, V4d& vy, V4d& wr, V4d& r) {
+                                               V4d& x, V4d& y, V4d& vx, V4d& vy, V4d& wr, V4d& r,
+                                               V4d* w = nullptr) {
   const __m256d a0 = _mm256_load_pd(&P[idx[0]].x), a1 = _mm256_load_pd(&P[idx[1]].x);
   const __m256d a2 = _mm256_load_pd(&P[idx[2]].x), a3 = _mm256_load_pd(&P[idx[3]].x);
   const __m256d b0 = _mm256_load_pd(&P[idx[0]].x + 4), b1 = _mm256_load_pd(&P[idx[1]].x + 4);
@@ -116,6 +120,7 @@ struct Lanes {
   const __m256d u2 = _mm256_unpacklo_pd(b2, b3), u3 = _mm256_unpackhi_pd(b2, b3);
   wr = _mm256_permute2f128_pd(u0, u2, 0x20);
   r = _mm256_permute2f128_pd(u1, u3, 0x20);
+  if (w != nullptr) *w = _mm256_permute2f128_pd(u0, u2, 0x31);
 }
 
 using VD = V4d;
@@ -277,12 +282,7 @@ std::size_t pair_block(const PairData& qref, const LawConstants c, std::size_t k
 template <class Adh, BranchRule B, FrictionCap C>
 [[gnu::optimize("no-tree-vectorize")]] std::size_t pair_block(const PairData& q, const LawConstants c,
                                                               std::size_t k0, std::size_t k1) {
-  const double* __restrict X = q.X;
-  const double* __restrict Y = q.Y;
-  const double* __restrict VX = q.VX;
-  const double* __restrict VY = q.VY;
-  const double* __restrict W = q.W;
-  const double* __restrict R = q.R;
+  const PackedParticle* __restrict P = q.P;
   const std::uint32_t* __restrict I = q.I;
   const std::uint32_t* __restrict J = q.J;
   const std::int8_t* __restrict IMX = q.IMX;
@@ -298,17 +298,18 @@ template <class Adh, BranchRule B, FrictionCap C>
   const double lx = q.lx, ly = q.ly, dt = q.dt;
   std::size_t count = 0;
   for (std::size_t k = k0; k < k1; ++k) {
-    const std::uint32_t a = I[k], b = J[k];
-    const double dx = X[b] + IMX[k] * lx - X[a];
-    const double dy = Y[b] + IMY[k] * ly - Y[a];
+    const PackedParticle& pa = P[I[k]];
+    const PackedParticle& pb = P[J[k]];
+    const double dx = pb.x + IMX[k] * lx - pa.x;
+    const double dy = pb.y + IMY[k] * ly - pa.y;
     const double r2 = dx * dx + dy * dy;
-    const double sa = R[a] + R[b];
+    const double sa = pa.r + pb.r;
     const bool touch = r2 < sa * sa;
     const double r = std::sqrt(r2);
     const double inv_r = 1.0 / r;
     const double nx = dx * inv_r, ny = dy * inv_r;
-    const double dvx = VX[b] - VX[a], dvy = VY[b] - VY[a];
-    const double wra = W[a] * R[a], wrb = W[b] * R[b];
+    const double dvx = pb.vx - pa.vx, dvy = pb.vy - pa.vy;
+    const double wra = pa.w * pa.r, wrb = pb.w * pb.r;
     const double d = touch ? sa - r : 0.0;
     const double ddot = -(dvx * nx + dvy * ny);
     const double vt = (dvy * nx - dvx * ny) - (wra + wrb);
@@ -351,6 +352,15 @@ KickFn CRUMBLE_PICK_KICK_NAME(bool drift) {
   return drift ? &CRUMBLE_ISA_NS::kick_lanes<true> : &CRUMBLE_ISA_NS::kick_lanes<false>;
 #else
   (void)drift;
+  return nullptr;
+#endif
+}
+
+PassFn CRUMBLE_PICK_PASS_NAME(bool ahead) {
+#ifdef CRUMBLE_KERNEL_BUILT
+  return ahead ? &CRUMBLE_ISA_NS::pass_lanes<true> : &CRUMBLE_ISA_NS::pass_lanes<false>;
+#else
+  (void)ahead;
   return nullptr;
 #endif
 }

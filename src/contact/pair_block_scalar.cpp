@@ -3,4 +3,5 @@
 #define CRUMBLE_ISA_NS isa_scalar
 #define CRUMBLE_PICK_NAME pick_block_scalar
 #define CRUMBLE_PICK_KICK_NAME pick_kick_scalar
+#define CRUMBLE_PICK_PASS_NAME pick_pass_scalar
 #include "contact/pair_block.inc"

@@ -18,15 +18,9 @@ namespace {
 // written) stay in L1/L2 until the powders that end in the block are summed.
 constexpr std::size_t pair_block_size = 512;
 
-PairData pair_data(const Particles& p, const Box& box, ContactList& cl, double dt) {
+PairData pair_data(const Box& box, ContactList& cl, double dt) {
   PairData q;
   q.P = cl.packed.data();
-  q.X = p.x.data();
-  q.Y = p.y.data();
-  q.VX = p.vx.data();
-  q.VY = p.vy.data();
-  q.W = p.omega.data();
-  q.R = p.radius.data();
   q.I = cl.i.data();
   q.J = cl.j.data();
   q.IMX = cl.imx.data();
@@ -102,36 +96,47 @@ GatherData gather_data(Particles& p, const ContactList& cl) {
   g.PT[a] = g.R[a] * ts;  // torque a_i f_s (MODEL.md "Tangential force")
 }
 
+// The force pass's kick of a range of summed powders (integrate/kick.hpp).
+struct PassKicker {
+  PassKick q;
+  PassFn fn;
+  int run(std::size_t i0, std::size_t i1) const { return fn(q, i0, i1); }
+};
+
 // Sums the powders [b, e) whose pairs as j all have i >= lo (computed by this thread),
-// appends the others to deferred, and kicks the summed ones when kick is given.
-void gather_range(const GatherData& g, const std::uint32_t* I, std::size_t b, std::size_t e, std::size_t lo,
-                  std::vector<std::uint32_t>& deferred, const KickDrift* kick) {
+// appends the others to deferred, and kicks the summed ones when kick is given. Returns
+// the kick's displacement flag.
+int gather_range(const GatherData& g, const std::uint32_t* I, std::size_t b, std::size_t e, std::size_t lo,
+                 std::vector<std::uint32_t>& deferred, const PassKicker* kick) {
+  int over = 0;
   std::size_t run = b;  // start of the present run of summed powders
   for (std::size_t a = b; a < e; ++a) {
     const std::uint32_t j0 = g.JS[a];
     if (j0 != g.JS[a + 1] && I[g.JP[j0]] < lo) {  // JP is in pair order: its first pair has the smallest i
       deferred.push_back(static_cast<std::uint32_t>(a));
-      if (kick != nullptr && run < a) kick_range<false>(*kick, run, a);
+      if (kick != nullptr && run < a) over |= kick->run(run, a);
       run = a + 1;
       continue;
     }
     gather_one(g, static_cast<std::uint32_t>(a));
   }
-  if (kick != nullptr && run < e) kick_range<false>(*kick, run, e);
+  if (kick != nullptr && run < e) over |= kick->run(run, e);
+  return over;
 }
 
-// Sums the powders idx[0..m) and kicks them (runs of consecutive indices through
-// kick_range, as Engine::kick does for all powders).
-void gather_list(const GatherData& g, const std::uint32_t* idx, std::size_t m, const KickDrift* kick) {
+// Sums the powders idx[0..m) and kicks them (runs of consecutive indices at a time).
+int gather_list(const GatherData& g, const std::uint32_t* idx, std::size_t m, const PassKicker* kick) {
   for (std::size_t q = 0; q < m; ++q) gather_one(g, idx[q]);
-  if (kick == nullptr) return;
+  if (kick == nullptr) return 0;
+  int over = 0;
   std::size_t s = 0;
   while (s < m) {
     std::size_t e = s + 1;
     while (e < m && idx[e] == idx[e - 1] + 1) ++e;
-    kick_range<false>(*kick, idx[s], idx[e - 1] + std::size_t{1});
+    over |= kick->run(idx[s], idx[e - 1] + std::size_t{1});
     s = e;
   }
+  return over;
 }
 
 // Makes sure the per-pair output arrays exist (a list loaded from an old checkpoint or
@@ -153,7 +158,7 @@ void pack_particles(const Particles& p, ContactList& cl) {
   PackedParticle* __restrict P = cl.packed.data();
 #pragma omp parallel for schedule(static) if (n > parallel_min)
   for (std::size_t i = 0; i < n; ++i)
-    P[i] = {p.x[i], p.y[i], p.vx[i], p.vy[i], p.omega[i] * p.radius[i], p.radius[i], 0.0, 0.0};
+    P[i] = {p.x[i], p.y[i], p.vx[i], p.vy[i], p.omega[i] * p.radius[i], p.radius[i], p.omega[i], 0.0};
 }
 
 std::size_t pair_forces(const Particles& p, const Box& box, ContactList& cl, const ContactParams& cp, double dt,
@@ -161,7 +166,7 @@ std::size_t pair_forces(const Particles& p, const Box& box, ContactList& cl, con
   size_outputs(cl);
   pack_particles(p, cl);
   const std::size_t np = cl.size();
-  const PairData q = pair_data(p, box, cl, advance ? dt : 0.0);
+  const PairData q = pair_data(box, cl, advance ? dt : 0.0);
   const LawConstants c(cp);
   const BlockFn block = pick_block(cp);
   const std::size_t nb = (np + pair_block_size - 1) / pair_block_size;
@@ -187,11 +192,11 @@ void gather_forces(Particles& p, const ContactList& cl) {
 }
 
 std::size_t pair_forces_gather(Particles& p, const Box& box, ContactList& cl, const ContactParams& cp, double dt,
-                               bool advance, const HalfKick* kick, bool packed_fresh) {
+                               bool advance, const HalfKick* kick, bool packed_fresh, int* moved_far) {
   size_outputs(cl);
   if (!packed_fresh || cl.packed.size() != p.size()) pack_particles(p, cl);
   const std::size_t n = p.size();
-  const PairData q = pair_data(p, box, cl, advance ? dt : 0.0);
+  const PairData q = pair_data(box, cl, advance ? dt : 0.0);
   const GatherData g = gather_data(p, cl);
   const LawConstants c(cp);
   const BlockFn block = pick_block(cp);
@@ -199,24 +204,35 @@ std::size_t pair_forces_gather(Particles& p, const Box& box, ContactList& cl, co
   const std::uint32_t* __restrict I = cl.i.data();
   const int nt = n > parallel_min ? omp_get_max_threads() : 1;
   if (cl.deferred_scratch.size() < static_cast<std::size_t>(nt)) cl.deferred_scratch.resize(nt);
-  KickDrift kq{};
+  PassKicker kq{};
   if (kick != nullptr) {
-    kq.h = kick->h;
-    kq.vx_r = kick->vx_rigid;
-    kq.vy_r = kick->vy_rigid;
-    kq.vx_f = kick->vx_fixed;
-    kq.G = p.group.data();
-    kq.FX = p.fx.data();
-    kq.FY = p.fy.data();
-    kq.T = p.torque.data();
-    kq.IM = p.inv_mass.data();
-    kq.II = p.inv_inertia.data();
-    kq.VX = p.vx.data();
-    kq.VY = p.vy.data();
-    kq.W = p.omega.data();
+    PassKick& k = kq.q;
+    k.h = kick->h;
+    k.dt = kick->dt;
+    k.vx_r = kick->vx_rigid;
+    k.vy_r = kick->vy_rigid;
+    k.vx_f = kick->vx_fixed;
+    k.lim = kick->lim;
+    k.G = p.group.data();
+    k.S = kick->skip;
+    k.FX = p.fx.data();
+    k.FY = p.fy.data();
+    k.T = p.torque.data();
+    k.IM = p.inv_mass.data();
+    k.II = p.inv_inertia.data();
+    k.X0 = kick->x0;
+    k.Y0 = kick->y0;
+    k.X = p.x.data();
+    k.Y = p.y.data();
+    k.VX = p.vx.data();
+    k.VY = p.vy.data();
+    k.W = p.omega.data();
+    k.P = cl.packed.data();
+    kq.fn = pass_fn(kick->ahead);
   }
   std::size_t count = 0;
-#pragma omp parallel num_threads(nt) reduction(+ : count)
+  int over = 0;
+#pragma omp parallel num_threads(nt) reduction(+ : count) reduction(| : over)
   {
     // Each thread owns the powders [a0, a1) and the pairs they are i of. A powder is
     // summed (and kicked) by its thread right after the block holding its last pair as
@@ -234,13 +250,13 @@ std::size_t pair_forces_gather(Particles& p, const Box& box, ContactList& cl, co
     const std::size_t a0 = split(t), a1 = split(t + 1);
     auto& deferred = cl.deferred_scratch[t];
     deferred.clear();
-    const KickDrift* kp = kick != nullptr ? &kq : nullptr;
+    const PassKicker* kp = kick != nullptr ? &kq : nullptr;
     std::size_t a = a0, k = IS[a0];
     const std::size_t kend = IS[a1];
     for (;;) {
       std::size_t e = a;  // powders whose pairs as i all lie below k
       while (e < a1 && IS[e + 1] <= k) ++e;
-      gather_range(g, I, a, e, a0, deferred, kp);
+      over |= gather_range(g, I, a, e, a0, deferred, kp);
       a = e;
       if (k >= kend) break;
       const std::size_t k1 = std::min(kend, k + pair_block_size);
@@ -257,10 +273,11 @@ std::size_t pair_forces_gather(Particles& p, const Box& box, ContactList& cl, co
     for (std::size_t u = 0; u < T && base < d1; ++u) {
       const auto& list = cl.deferred_scratch[u];
       const std::size_t lo = std::max(d0, base), hi = std::min(d1, base + list.size());
-      if (lo < hi) gather_list(g, list.data() + (lo - base), hi - lo, kp);
+      if (lo < hi) over |= gather_list(g, list.data() + (lo - base), hi - lo, kp);
       base += list.size();
     }
   }
+  if (moved_far != nullptr) *moved_far = over;
   return count;
 }
 

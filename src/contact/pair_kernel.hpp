@@ -26,19 +26,29 @@ std::size_t pair_forces(const Particles& p, const Box& box, ContactList& cl, con
 void gather_forces(Particles& p, const ContactList& cl);
 
 // The half kick v += h F/m, omega += h T/I that the fused pass can apply to each powder
-// as soon as its force is summed (Engine::kick, without the walls and the gray body).
+// as soon as its force is summed (Engine::kick, without the walls and the gray body),
+// from the half-step state in cl.packed (integrate/kick.hpp, PassKick).
 struct HalfKick {
   double h;
   double vx_rigid, vy_rigid;  // velocity given to Group::Rigid powders
   double vx_fixed = 0.0;      // x velocity given to Group::Fixed powders
+  // Look-ahead: also the next step's first half kick and drift (step dt) of the free
+  // powders whose skip byte is 0, into cl.packed, checked against (x0, y0) and lim.
+  bool ahead = false;
+  double dt = 0.0, lim = 0.0;
+  const std::uint8_t* skip = nullptr;
+  const double* x0 = nullptr;
+  const double* y0 = nullptr;
 };
 
 // pair_forces + gather_forces (+ the half kick when kick != nullptr) in one parallel
 // region: the pair loop runs in blocks, and each powder is summed right after the block
 // that holds its last pair, while that block is still in cache. The same per-pair and
 // per-powder arithmetic whatever the thread count. packed_fresh: cl.packed already holds
-// the present state of p (otherwise it is packed first).
+// the present state of p (otherwise it is packed first). With kick->ahead, *moved_far is
+// set to whether a powder drifted ahead moved more than sqrt(lim) from (x0, y0).
 std::size_t pair_forces_gather(Particles& p, const Box& box, ContactList& cl, const ContactParams& cp, double dt,
-                               bool advance, const HalfKick* kick, bool packed_fresh = false);
+                               bool advance, const HalfKick* kick, bool packed_fresh = false,
+                               int* moved_far = nullptr);
 
 }  // namespace crumble

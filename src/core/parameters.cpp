@@ -71,6 +71,9 @@ std::vector<ParamSpec> make_table() {
       real("time.overlap_factor", "-", "2.0", 0.0, 100.0, "auto dt: largest overlap expected, in units of d0"),
       real("time.overlap_floor", "%", "1.0", 0.0, 50.0, "auto dt: lower bound of that overlap, % of the diameter",
            true),
+      flag("time.look_ahead", "true",
+           "the force pass also takes the next half kick and drift of the free powders (one pass over them per step "
+           "instead of two; the same bits as false)"),
       // neighbour search
       real("neighbor.skin", "-", "0.1", 0.0, 2.0, "neighbour skin in mean diameters", true),
       integer("neighbor.sort_every", "-", "1", 0, 1e9, "spatial sort every N list rebuilds (0: never)"),

@@ -16,6 +16,7 @@
 namespace crumble {
 
 void Engine::init() {
+  ahead_ = false;
   if (p.size() == 0) throw std::runtime_error("engine: no particles");
   max_radius_ = *std::max_element(p.radius.begin(), p.radius.end());
   const double cutoff = 2.0 * max_radius_ + set.skin;
@@ -40,6 +41,7 @@ void Engine::wrap_positions() {
 }
 
 void Engine::rebuild() {
+  ahead_ = false;  // a rebuild by hand; step() takes the packed state before its own
   wrap_positions();
   const double cell = 2.0 * max_radius_ + set.skin;
   if (set.sort_every > 0 && rebuilds % set.sort_every == 0 && set.kernel == KernelKind::Fast) {
@@ -68,6 +70,8 @@ void Engine::wall_forces(std::vector<WallHit>* hits) {
   // kernel keeps no rebuild positions: every free powder is a candidate, every step.)
   const bool fast = set.kernel == KernelKind::Fast && y0_.size() == n;
   const bool fresh_list = wall_reach_rebuild_ != rebuilds || wall_reach_.size() != walls.size();
+  const bool packed = set.kernel == KernelKind::Fast && cl_.packed.size() == n;
+  const PackedParticle* P = cl_.packed.data();
   wall_reach_.resize(walls.size());
   for (std::size_t k = 0; k < walls.size(); ++k) {
     auto& w = walls[k];
@@ -87,10 +91,13 @@ void Engine::wall_forces(std::vector<WallHit>* hits) {
     double force = 0.0;
     std::uint32_t contacts = 0;
     for (const std::uint32_t i : r.near) {  // index order: the same sum on any thread count
-      const double d = w.top ? p.y[i] + p.radius[i] - w.y : w.y - (p.y[i] - p.radius[i]);
+      // The half-step state: the packed line's (fast kernel: after a look-ahead, p holds
+      // the last step's state), or p's.
+      const double y = packed ? P[i].y : p.y[i], vy = packed ? P[i].vy : p.vy[i];
+      const double d = w.top ? y + p.radius[i] - w.y : w.y - (y - p.radius[i]);
       if (d <= 0.0) continue;
       const double kH = Hertz::k_H_wall(cp.hertz, p.radius[i]);
-      const double ddot = sign * (p.vy[i] - w.vy);
+      const double ddot = sign * (vy - w.vy);
       const double f = NormalDamping::f_in(Hertz::elastic(kH, d, std::sqrt(d)), cp.eta_n, ddot);
       if (hits != nullptr) hits->push_back({i, -sign * f});
       else p.fy[i] -= sign * f;
@@ -104,6 +111,7 @@ void Engine::wall_forces(std::vector<WallHit>* hits) {
 }
 
 void Engine::compute_forces(bool advance, bool packed_fresh) {
+  ahead_ = false;
   const double dt = advance ? set.dt : 0.0;  // dt = 0: history not advanced
   if (set.kernel == KernelKind::Fast) {
     touching = pair_forces_gather(p, box, cl_, cp, dt, true, nullptr, packed_fresh);
@@ -126,6 +134,20 @@ const std::vector<std::uint32_t>& Engine::rigid_powders() {
   return rigid_list_;
 }
 
+const std::vector<std::pair<std::uint32_t, std::uint32_t>>& Engine::bound_runs() {
+  if (bound_runs_rebuild_ != rebuilds || bound_runs_size_ != p.size()) {
+    bound_runs_.clear();
+    for (std::uint32_t i = 0; i < p.size(); ++i) {
+      if (p.group_of(i) == Group::Free) continue;
+      if (!bound_runs_.empty() && bound_runs_.back().second == i) ++bound_runs_.back().second;
+      else bound_runs_.emplace_back(i, i + 1);
+    }
+    bound_runs_rebuild_ = rebuilds;
+    bound_runs_size_ = p.size();
+  }
+  return bound_runs_;
+}
+
 void Engine::rigid_sums() {
   if (!has_rigid) return;
   double fx = 0.0, fy = 0.0;
@@ -142,6 +164,7 @@ void Engine::set_contact(const ContactParams& c) {
   // contact from its present overlap (or the larger value it still holds).
   const bool start_dmax = cp.branch != BranchRule::Unloading && c.branch == BranchRule::Unloading;
   cp = c;
+  ahead_ = false;
   if (start_dmax && set.kernel == KernelKind::Fast) {
     for (std::size_t k = 0; k < cl_.size(); ++k) {
       const std::size_t a = cl_.i[k], b = cl_.j[k];
@@ -159,6 +182,7 @@ void Engine::set_contact(const ContactParams& c) {
 }
 
 void Engine::mirror_y(double lo, double hi) {
+  ahead_ = false;
   for (std::size_t i = 0; i < p.size(); ++i) {
     p.y[i] = lo + hi - p.y[i];
     p.vy[i] = -p.vy[i];
@@ -408,6 +432,7 @@ void Engine::load(BinaryReader& r) {
   r.get_vec(cl_.istart);
   r.get_vec(cl_.jstart);
   r.get_vec(cl_.jpairs);
+  ahead_ = false;
   check_loaded();
 }
 
@@ -490,11 +515,12 @@ void Engine::drift() {
     if (w.movable) w.y += dt * w.vy;
 }
 
-bool Engine::kick_drift(double h) {
+bool Engine::kick_drift(double h, bool rest_only) {
   const std::size_t n = p.size();
   if (x0_.size() != n || y0_.size() != n) {  // no list built yet
     kick(h);
     drift();
+    if (set.kernel == KernelKind::Fast) pack_particles(p, cl_);
     return false;
   }
   const double dt = set.dt;
@@ -521,7 +547,17 @@ bool Engine::kick_drift(double h) {
                     p.y.data(),
                     cl_.packed.data(),
                     fixed_vx};
-  const int over = kick_all<true>(q, n);
+  int over = 0;
+  if (!rest_only) {
+    over = kick_all<true>(q, n);
+  } else {  // the rest of a look-ahead: the layers, and the free powders a wall touched
+    for (const auto& [b, e] : bound_runs()) over |= kick_range<true>(q, b, e);
+    for (const auto& hit : wall_hits_)
+      if (ahead_skip_[hit.i] != 0) {
+        ahead_skip_[hit.i] = 0;
+        over |= kick_range<true>(q, hit.i, hit.i + std::size_t{1});
+      }
+  }
   for (auto& w : walls) {
     if (!w.movable) continue;
     const double outward = w.top ? 1.0 : -1.0;
@@ -537,29 +573,68 @@ bool Engine::kick_drift(double h) {
   return set.kernel == KernelKind::Fast && over != 0;
 }
 
-void Engine::step() {
+void Engine::step(bool look_ahead) {
   const double h = 0.5 * set.dt;
-  const bool rebuild_now = kick_drift(h);
+  bool rebuild_now;
+  if (ahead_) {  // the free powders' half kick and drift are in the packed lines already
+    ahead_ = false;
+    rebuild_now = kick_drift(h, true) || ahead_far_ != 0;
+    if (rebuild_now) take_packed_state();
+  } else {
+    rebuild_now = kick_drift(h);
+  }
   time += set.dt;
   ++step_count;
   if (rebuild_now) rebuild();
   if (set.kernel == KernelKind::Fast) {
-    fused_forces_kick(h);
+    fused_forces_kick(h, look_ahead);
     return;
   }
   compute_forces(true, true);
   kick(h);
 }
 
-void Engine::fused_forces_kick(double h) {
+void Engine::take_packed_state() {
+  const std::size_t n = p.size();
+  const PackedParticle* P = cl_.packed.data();
+#pragma omp parallel for schedule(static) if (n > parallel_min)
+  for (std::size_t i = 0; i < n; ++i) {
+    p.x[i] = P[i].x;
+    p.y[i] = P[i].y;
+    p.vx[i] = P[i].vx;
+    p.vy[i] = P[i].vy;
+    p.omega[i] = P[i].w;
+  }
+}
+
+void Engine::fused_forces_kick(double h, bool look_ahead) {
   // The free powders' second half kick in the force pass, powder by powder (kick(h)'s
   // arithmetic). The wall forces are taken first, from the same half-step state as in
   // compute_forces(), and added after the pass with their own half kick; the gray
   // layer's velocity needs the sum of its forces, so its powders get it afterwards.
+  // With look_ahead, the pass also takes the next step's first half kick and drift of
+  // every free powder no wall touched (kick_drift's arithmetic); the next step does the
+  // others (kick_drift(h, true)).
+  const std::size_t n = p.size();
+  if (ahead_skip_.size() == n)  // the last pass's marks (kept if its look-ahead was dropped)
+    for (const auto& hit : wall_hits_) ahead_skip_[hit.i] = 0;
   wall_forces(&wall_hits_);
   const bool free_y = has_rigid && rigid.free_y;
-  const HalfKick hk{h, rigid.vx, 0.0, fixed_vx};
-  touching = pair_forces_gather(p, box, cl_, cp, set.dt, true, &hk, true);
+  HalfKick hk{h, rigid.vx, 0.0, fixed_vx};
+  if (look_ahead) {
+    if (ahead_skip_.size() != n) ahead_skip_.assign(n, 0);
+    for (const auto& hit : wall_hits_) ahead_skip_[hit.i] = 1;
+    hk.ahead = true;
+    hk.dt = set.dt;
+    hk.lim = 0.25 * set.skin * set.skin;  // (skin/2)^2
+    hk.skip = ahead_skip_.data();
+    hk.x0 = x0_.data();
+    hk.y0 = y0_.data();
+  }
+  int far = 0;
+  touching = pair_forces_gather(p, box, cl_, cp, set.dt, true, &hk, true, &far);
+  ahead_ = look_ahead;
+  ahead_far_ = far;
   for (const auto& [i, f] : wall_hits_) {
     p.fy[i] += f;
     p.vy[i] += h * f * p.inv_mass[i];

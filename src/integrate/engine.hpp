@@ -53,11 +53,19 @@ class Engine {
 
   // Builds lists and the first forces. Call after particles, box and walls are set.
   void init();
-  // One velocity Verlet step.
-  void step();
+  // One velocity Verlet step. look_ahead (fast kernel): the force pass also takes the
+  // free powders' first half kick and drift of the next step, into the packed lines, so
+  // that the next step() makes one pass over the powders instead of two; the same bits.
+  // The state between steps (p) is the step's state either way. After changing a
+  // powder's position or velocity by hand, call drop_ahead() before the next step (the
+  // engine's own methods that change them do).
+  void step(bool look_ahead = false);
   void run(std::int64_t n) {
-    for (std::int64_t k = 0; k < n; ++k) step();
+    for (std::int64_t k = 0; k < n; ++k) step(k + 1 < n);
   }
+  // Forgets the next step's half kick and drift taken by step(true): the next step takes
+  // them from p.
+  void drop_ahead() { ahead_ = false; }
   // Forces a neighbour-list rebuild (e.g. after changing positions by hand).
   void rebuild();
 
@@ -116,14 +124,19 @@ class Engine {
   // Forces of the walls on the powders near them: added to fy, or collected in *hits.
   void wall_forces(std::vector<WallHit>* hits);
   void kick_walls(double h);  // movable walls: v += h (contact force - pressure) / mass, speed limit
-  // The force pass with the second half kick inside it (fast kernel), walls and gray layer too.
-  void fused_forces_kick(double h);
+  // The force pass with the second half kick inside it (fast kernel), walls and gray layer
+  // too; with look_ahead also the next step's kick and drift of the free powders that no
+  // wall touched (ahead_).
+  void fused_forces_kick(double h, bool look_ahead);
   void kick(double h);  // v += h F/m (free), rigid body vy += h F/M
   void drift();         // x += dt v
   // kick(h) then drift() in one pass over the powders; also writes cl_.packed, and
   // returns whether a powder moved more than skin/2 since the last rebuild (fast
-  // kernel), i.e. whether the list must be rebuilt.
-  bool kick_drift(double h);
+  // kernel), i.e. whether the list must be rebuilt. rest_only: the powders the last
+  // pass did not drift ahead (the layers' and those a wall touched).
+  bool kick_drift(double h, bool rest_only = false);
+  // p takes the half-step state of the packed lines (before a rebuild after a look-ahead).
+  void take_packed_state();
 
   CellList cells_;
   ContactList cl_;
@@ -144,6 +157,18 @@ class Engine {
   std::vector<std::uint32_t> rigid_list_;
   std::int64_t rigid_list_rebuild_ = -1;
   std::size_t rigid_list_size_ = 0;
+  // The powders of the layers (not free) as runs [begin, end) of indices, for the
+  // rebuild count they belong to.
+  const std::vector<std::pair<std::uint32_t, std::uint32_t>>& bound_runs();
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> bound_runs_;
+  std::int64_t bound_runs_rebuild_ = -1;
+  std::size_t bound_runs_size_ = 0;
+  // The look-ahead: whether cl_.packed holds the next step's half-step state of the
+  // powders the last pass drifted ahead, and whether one of them moved past skin/2;
+  // ahead_skip_[i] = 1 for the free powders a wall touched in that pass.
+  bool ahead_ = false;
+  int ahead_far_ = 0;
+  std::vector<std::uint8_t> ahead_skip_;
   double max_radius_ = 0.0;
 };
 

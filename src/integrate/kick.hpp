@@ -33,4 +33,23 @@ inline int kick_range(const KickDrift& q, std::size_t i0, std::size_t i1) {
   return kick_fn(Drift)(q, i0, i1);
 }
 
+// The force pass's kick (contact/pair_kernel.cpp). Each powder's half-step state
+// (x, y, vx, vy, omega) is read from its packed line P, and the second half kick (Engine::
+// kick's arithmetic) gives the step's state, written to X, Y, VX, VY, W. With ahead, every
+// free powder whose S byte is 0 also gets the next step's first half kick and drift
+// (kick_range<true>'s arithmetic on that state) written into its line in place: its
+// line is not read again in this pass (Engine::step's look-ahead).
+struct PassKick {
+  double h, dt, vx_r, vy_r, vx_f, lim;  // half step, step, Rigid and Fixed velocities, (skin/2)^2
+  const std::uint8_t *G, *S;           // groups; powders to leave out of the look-ahead
+  const double *FX, *FY, *T, *IM, *II, *X0, *Y0;
+  double *X, *Y, *VX, *VY, *W;
+  PackedParticle* P;
+};
+
+// Kicks the powders [i0, i1); with ahead returns 1 if one of the powders it drifted moved
+// more than sqrt(lim) from (X0, Y0).
+using PassFn = int (*)(const PassKick&, std::size_t, std::size_t);
+PassFn pass_fn(bool ahead);  // the lane set's (contact/lane_set.cpp)
+
 }  // namespace crumble

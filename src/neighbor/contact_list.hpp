@@ -13,12 +13,15 @@
 namespace crumble {
 
 // What the pair loop reads of a powder, in one 64-byte line: loaded whole for each side of
-// 8 pairs and transposed, instead of 12 gathers from the particle arrays.
+// 8 pairs and transposed, instead of 12 gathers from the particle arrays. The lines hold
+// the half-step state the force pass needs: the force pass kicks each powder from its
+// line (and may write the next step's line in its place: Engine::step's look-ahead).
 struct alignas(64) PackedParticle {
   double x, y, vx, vy;
   double wr;  // omega * radius
   double r;   // radius
-  double pad0, pad1;
+  double w;   // omega
+  double pad;
 };
 
 // Powders of one boundary layer (the same group, not free) are never a pair: the layer

@@ -452,6 +452,7 @@ int Experiment::run(std::int64_t max_steps, bool one_stage) {
     announced_ = true;
   }
   std::int64_t taken = 0;  // steps in this call
+  e_.drop_ahead();  // the state may have been changed since the last call (Python)
 
   for (; st_.stage < static_cast<std::int32_t>(ps_.stages.size()); ++st_.stage) {
     const StageConfig& sc = ps_.stages[st_.stage];
@@ -468,6 +469,7 @@ int Experiment::run(std::int64_t max_steps, bool one_stage) {
                   ps_.integer("output.progress_every"), stage_->ends_before_total(sc));
     auto t_stage = std::chrono::steady_clock::now();
     std::string reason;
+    const bool look_ahead = ps_.flag("time.look_ahead") && !stage_->moves_powders();
     while (true) {
       // The step budget is checked before done(), which may keep state (the rest check).
       if (max_steps >= 0 && taken >= max_steps) {
@@ -488,7 +490,7 @@ int Experiment::run(std::int64_t max_steps, bool one_stage) {
       if (stage_->done(x, sc, reason)) break;
       ++taken;
       stage_->before_step(x, sc);
-      e_.step();
+      e_.step(look_ahead);
       ++st_.stage_step;
       stage_->after_step(x, sc);
       const auto n = e_.step_count;
@@ -520,6 +522,7 @@ int Experiment::run(std::int64_t max_steps, bool one_stage) {
       }
       prog.update(st_.stage_step, stage_->progress(x));
     }
+    e_.drop_ahead();  // the next stage's begin may move powders
     st_.stage_wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_stage).count();
     prog.finish(reason);
     end_stage(sc, reason);

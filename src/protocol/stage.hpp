@@ -81,6 +81,9 @@ class Stage {
   // line then gives the time to the limit as an upper bound, not as an ETA.
   virtual bool ends_before_total(const StageConfig&) const { return false; }
   virtual bool writes_timeseries() const { return true; }
+  // before_step or after_step sets free powders' positions or velocities: the engine then
+  // takes no step ahead (Engine::step's look-ahead, time.look_ahead).
+  virtual bool moves_powders() const { return false; }
   // The crack analysis runs when this stage ends (fracture).
   virtual bool analyze_at_end() const { return false; }
   // ... and every this many steps of the stage (0: never), rows of fracture_progress.csv.

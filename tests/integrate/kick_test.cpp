@@ -94,8 +94,8 @@ TEST(Kick, EveryLaneSetKicksDriftsAndPacksAsTheFormulas) {
       EXPECT_EQ(pk.vy, a.vy[i]);
       EXPECT_EQ(pk.wr, a.w[i] * a.r[i]);
       EXPECT_EQ(pk.r, a.r[i]);
-      EXPECT_EQ(pk.pad0, 0.0);
-      EXPECT_EQ(pk.pad1, 0.0);
+      EXPECT_EQ(pk.w, a.w[i]);
+      EXPECT_EQ(pk.pad, 0.0);
     }
     // The half kick alone leaves positions and packed lines.
     Arrays b(n, 5);
@@ -130,6 +130,73 @@ TEST(Kick, EveryLaneSetFlagsAPowderThatMovedPastHalfTheSkin) {
       EXPECT_EQ(kick_range<true>(q, 3, 16), 0);
       a.x0[1] = a.x[1] - 0.02;  // outside the range: not seen
       EXPECT_EQ(kick_range<true>(q, 3, 16), 0);
+    }
+  }
+}
+
+// The force pass's kick (PassKick) reads the half-step state from the packed lines: the
+// second half kick gives exactly what kick_range<false> gives from that state in the
+// arrays, and the look-ahead writes into each free, unskipped powder's line exactly the
+// line kick_range<true> writes from the kicked state (the same bits, so a step with the
+// look-ahead is the step without it). The others' lines stay as they were.
+TEST(Kick, EveryLaneSetsForcePassKickIsTheKickThenTheNextKickAndDrift) {
+  LaneGuard guard;
+  constexpr std::size_t n = 16, i0 = 3, i1 = 16;
+  for (const LaneSet s : available_lane_sets()) {
+    set_lane_set(s);
+    SCOPED_TRACE("lanes " + lane_set_name(s));
+    for (const bool ahead : {false, true}) {
+      SCOPED_TRACE(ahead ? "ahead" : "kick only");
+      Arrays a(n, 11);
+      // The half-step state in the lines (pack_particles' layout); the arrays hold an
+      // older state that the pass must not read.
+      for (std::size_t i = 0; i < n; ++i) {
+        a.p[i] = {a.x[i], a.y[i], a.vx[i], a.vy[i], a.w[i] * a.r[i], a.r[i], a.w[i], 0.0};
+      }
+      Arrays ref = a;  // kick_range on the same state in the arrays
+      for (std::size_t i = 0; i < n; ++i) a.x[i] = a.y[i] = a.vx[i] = a.vy[i] = a.w[i] = -7.0;
+      std::vector<std::uint8_t> skip(n, 0);
+      skip[4] = skip[11] = skip[15] = 1;
+      const std::vector<PackedParticle> lines = a.p;
+      KickDrift kd = ref.q(1e-6);
+      PassKick q{kd.h, kd.dt, kd.vx_r, kd.vy_r, kd.vx_f, kd.lim, a.g.data(), skip.data(),
+                 a.fx.data(), a.fy.data(), a.t.data(), a.im.data(), a.ii.data(), a.x0.data(), a.y0.data(),
+                 a.x.data(), a.y.data(), a.vx.data(), a.vy.data(), a.w.data(), a.p.data()};
+      const int far = pass_fn(ahead)(q, i0, i1);
+      EXPECT_EQ(kick_range<false>(kd, i0, i1), 0);
+      const Arrays kicked = ref;  // the step's state
+      int ref_far = 0;
+      for (std::size_t i = i0; i < i1; ++i) {
+        SCOPED_TRACE("powder " + std::to_string(i));
+        EXPECT_EQ(a.x[i], kicked.x[i]);
+        EXPECT_EQ(a.y[i], kicked.y[i]);
+        EXPECT_EQ(a.vx[i], kicked.vx[i]);
+        EXPECT_EQ(a.vy[i], kicked.vy[i]);
+        EXPECT_EQ(a.w[i], kicked.w[i]);
+        const bool look = ahead && a.g[i] == static_cast<std::uint8_t>(Group::Free) && skip[i] == 0;
+        if (!look) {
+          EXPECT_EQ(a.p[i].x, lines[i].x);
+          EXPECT_EQ(a.p[i].vx, lines[i].vx);
+          EXPECT_EQ(a.p[i].w, lines[i].w);
+          continue;
+        }
+        ref_far |= kick_range<true>(kd, i, i + 1);
+        const PackedParticle& got = a.p[i];
+        const PackedParticle& want = ref.p[i];
+        EXPECT_EQ(got.x, want.x);
+        EXPECT_EQ(got.y, want.y);
+        EXPECT_EQ(got.vx, want.vx);
+        EXPECT_EQ(got.vy, want.vy);
+        EXPECT_EQ(got.wr, want.wr);
+        EXPECT_EQ(got.r, want.r);
+        EXPECT_EQ(got.w, want.w);
+        EXPECT_EQ(got.pad, 0.0);
+      }
+      for (std::size_t i = 0; i < i0; ++i) EXPECT_EQ(a.x[i], -7.0) << "outside the range";
+      EXPECT_EQ(far, ahead ? ref_far : 0);
+      if (ahead) {
+        EXPECT_EQ(far, 1) << "x0 is 1e-3 m off, lim (1e-3 m)^2: some powder moved past it";
+      }
     }
   }
 }

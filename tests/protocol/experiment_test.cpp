@@ -629,3 +629,25 @@ TEST(Experiment, BlowUpNamesStepAndPowderAndKeepsCheckpoint) {
   EXPECT_EQ(log2.find("checkpoint is kept"), std::string::npos) << log2;
   EXPECT_FALSE(fs::exists(d / "out2" / "checkpoint.bin"));
 }
+
+// time.look_ahead (the default) against a run without it: the force pass's look-ahead
+// gives the same bits through all three stages (compression against a wall, relaxation
+// and fracture with the layers), and the affine compression, whose remap moves the
+// powders between steps, runs without it.
+TEST(Experiment, LookAheadGivesTheSameRunAsWithout) {
+  for (const std::string mode : {"piston", "affine"}) {
+    SCOPED_TRACE(mode);
+    const std::vector<std::string> m = {"stage.compress.mode=\"" + mode + "\""};
+    auto with = m, without = m;
+    without.push_back("time.look_ahead=false");
+    const auto a = run_in_process("ahead_" + mode, small_case, with);
+    const auto b = run_in_process("plain_" + mode, small_case, without);
+    const std::string ts = slurp(a.dir / "timeseries.csv");
+    EXPECT_GT(ts.size(), 1000u);
+    EXPECT_EQ(ts, slurp(b.dir / "timeseries.csv"));
+    EXPECT_EQ(slurp(a.dir / "fracture_progress.csv"), slurp(b.dir / "fracture_progress.csv"));
+    const std::string dump = end_fracture_dump(a.dir);
+    ASSERT_FALSE(dump.empty());
+    EXPECT_TRUE(dump == end_fracture_dump(b.dir)) << "final states differ";
+  }
+}

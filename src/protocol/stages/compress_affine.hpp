@@ -11,6 +11,7 @@ class AffineMode : public CompressMode {
   double top_speed(const StageConfig& sc, const FlatWall& top) const override;
   std::string describe(const StageContext& x, const StageConfig& sc, const FlatWall& top, double H0) const override;
   void before_step(StageContext& x, const StageConfig& sc) override;
+  bool moves_powders() const override { return true; }  // the remap
   void save(BinaryWriter& w) const override;
   void load(BinaryReader& r, std::uint32_t version) override;
 

@@ -27,6 +27,8 @@ class CompressMode {
   virtual std::string describe(const StageContext& x, const StageConfig& sc, const FlatWall& top, double H0) const = 0;
   virtual std::string rest_words(const StageConfig&) const { return {}; }
   virtual void before_step(StageContext&, const StageConfig&) {}
+  // before_step moves free powders (Stage::moves_powders).
+  virtual bool moves_powders() const { return false; }
   // Rest criterion: sampled with the wall force at every check; window_load() is the
   // window's mean of the mode's own load over P_e (1: none), and starts a new window.
   virtual void sample(const StageContext&) {}

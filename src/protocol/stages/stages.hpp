@@ -25,6 +25,7 @@ class CompressStage : public Stage {
   void end(StageContext& x, const StageConfig& sc) override;
   std::string progress(const StageContext& x) const override;
   bool ends_before_total(const StageConfig&) const override { return true; }  // at rest, before the time limit
+  bool moves_powders() const override { return mode_ != nullptr && mode_->moves_powders(); }
   void save(BinaryWriter& w) const override;
   void load(BinaryReader& r, std::uint32_t version) override;
 
