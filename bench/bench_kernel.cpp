@@ -3,11 +3,16 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <vector>
 
 #include "analysis/box_count.hpp"
 #include "contact/pair_kernel.hpp"
+#include "io/config.hpp"
+#include "io/log.hpp"
 #include "protocol/bench_system.hpp"
+#include "protocol/experiment.hpp"
 
 namespace {
 
@@ -47,6 +52,31 @@ void BM_Gather(benchmark::State& st) {
   st.counters["particles"] = static_cast<double>(e.p.size());
 }
 BENCHMARK(BM_Gather)->Unit(benchmark::kMicrosecond);
+
+// The same sums on a real run's packing, whose powders have irregular numbers of pairs:
+// CRUMBLE_BENCH_FROM=RUN/checkpoint_end_relax.bin (the state of that checkpoint; skipped
+// without it).
+void BM_GatherFrom(benchmark::State& st) {
+  const char* from = std::getenv("CRUMBLE_BENCH_FROM");
+  if (from == nullptr) {
+    st.SkipWithError("set CRUMBLE_BENCH_FROM=RUN/checkpoint_end_relax.bin");
+    return;
+  }
+  static crumble::Log quiet;
+  static crumble::ParamSet ps;  // the experiment keeps references to both
+  static crumble::Experiment* x = nullptr;
+  if (x == nullptr) {
+    const std::filesystem::path ck(from);
+    quiet.quiet = true;
+    ps = crumble::load_config((ck.parent_path() / "config.toml").string());
+    x = new crumble::Experiment(crumble::Experiment::load(ps, ck.parent_path().string(), ck.filename().string(), quiet));
+  }
+  auto& e = x->engine();
+  for (auto _ : st) crumble::gather_forces(e.p, e.contacts());
+  st.counters["particles"] = static_cast<double>(e.p.size());
+  st.counters["pairs"] = static_cast<double>(e.contacts().size());
+}
+BENCHMARK(BM_GatherFrom)->Unit(benchmark::kMicrosecond);
 
 // The fused force pass (pair loop + per-powder sums, no kick) on a packed state.
 void BM_ForcePass(benchmark::State& st) {

@@ -5,7 +5,8 @@ add_executable(crumble_tests ${CRUMBLE_TEST_SOURCES})
 target_include_directories(crumble_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crumble_tests PRIVATE crumble_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(crumble_tests PRIVATE
-  CRUMBLE_BINARY="$<TARGET_FILE:crumble>" CRUMBLE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  CRUMBLE_BINARY="$<TARGET_FILE:crumble>" CRUMBLE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  CRUMBLE_NATIVE_BUILD=$<BOOL:${CRUMBLE_NATIVE}>)
 add_dependencies(crumble_tests crumble)
 gtest_discover_tests(crumble_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 # A portable build's wide pair-loop copies share no function with the rest (isa_symbols.sh).

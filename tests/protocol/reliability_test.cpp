@@ -376,9 +376,10 @@ TEST(Reliability, FormatTwoCheckpointsStillLoadAndResumeToTheOldResult) {
     return out;
   };
   ASSERT_FALSE(dump.empty());
-#ifndef __SANITIZE_ADDRESS__
+#if !defined(__SANITIZE_ADDRESS__) && CRUMBLE_NATIVE_BUILD
   // The fixture came from a release build: the same bits need the same compiler flags
-  // (the sanitizer build, RelWithDebInfo, gives other bits; steps and cracks agree).
+  // (the sanitizer build, RelWithDebInfo, and the portable build, whose code outside the
+  // pair loop has no FMA, give other bits; steps and cracks agree).
   EXPECT_TRUE(atoms(dump) == atoms(slurp(src / "end_fracture.dump"))) << "resumed state differs from the old build's";
 #endif
 }
