@@ -99,6 +99,14 @@ KickFn kick_fn(bool drift) {
   }
 }
 
+SumFn sum_fn() {
+  switch (lane_set()) {
+    case LaneSet::AVX512: return pick_sum_avx512();
+    case LaneSet::AVX2: return pick_sum_avx2();
+    default: return pick_sum_scalar();
+  }
+}
+
 PassFn pass_fn(bool ahead) {
   switch (lane_set()) {
     case LaneSet::AVX512: return pick_pass_avx512(ahead);

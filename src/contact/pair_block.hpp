@@ -56,6 +56,27 @@ PassFn pick_pass_scalar(bool ahead);
 PassFn pick_pass_avx2(bool ahead);
 PassFn pick_pass_avx512(bool ahead);
 
+// What the per-powder force sums read and write (contact/sum_lanes.inc): the pair
+// list's CSR by i (IS) and by j (JS, JP), the per-pair forces and the powders' sums.
+struct SumData {
+  const std::uint32_t* IS;
+  const std::uint32_t* JS;
+  const std::uint32_t* JP;
+  const double* FX;
+  const double* FY;
+  const double* FS;
+  const double* R;
+  double* PFX;
+  double* PFY;
+  double* PT;
+};
+// Sums the forces of the powders [a0, a1), each in the same order on every lane set.
+using SumFn = void (*)(const SumData&, std::size_t, std::size_t);
+SumFn pick_sum_scalar();
+SumFn pick_sum_avx2();
+SumFn pick_sum_avx512();
+SumFn sum_fn();  // the lane set's (lane_set.cpp)
+
 // The lane sets this build and this CPU can both run, narrowest first.
 std::vector<LaneSet> available_lane_sets();
 // The set the pair loop uses: the widest available, or CRUMBLE_LANES's choice if it is

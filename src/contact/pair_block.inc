@@ -337,6 +337,7 @@ template <class Adh, BranchRule B, FrictionCap C>
 #ifdef CRUMBLE_KERNEL_BUILT
 namespace {
 #include "integrate/kick_lanes.inc"
+#include "contact/sum_lanes.inc"
 }  // namespace
 
 template <class Adh>
@@ -352,6 +353,14 @@ KickFn CRUMBLE_PICK_KICK_NAME(bool drift) {
   return drift ? &CRUMBLE_ISA_NS::kick_lanes<true> : &CRUMBLE_ISA_NS::kick_lanes<false>;
 #else
   (void)drift;
+  return nullptr;
+#endif
+}
+
+SumFn CRUMBLE_PICK_SUM_NAME() {
+#ifdef CRUMBLE_KERNEL_BUILT
+  return &CRUMBLE_ISA_NS::sum_lanes;
+#else
   return nullptr;
 #endif
 }

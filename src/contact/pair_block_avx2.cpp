@@ -4,4 +4,5 @@
 #define CRUMBLE_PICK_NAME pick_block_avx2
 #define CRUMBLE_PICK_KICK_NAME pick_kick_avx2
 #define CRUMBLE_PICK_PASS_NAME pick_pass_avx2
+#define CRUMBLE_PICK_SUM_NAME pick_sum_avx2
 #include "contact/pair_block.inc"

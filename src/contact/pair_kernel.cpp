@@ -47,21 +47,10 @@ BlockFn pick_block(const ContactParams& cp) {
   }
 }
 
-struct GatherData {
-  const std::uint32_t* IS;
-  const std::uint32_t* JS;
-  const std::uint32_t* JP;
-  const double* FX;
-  const double* FY;
-  const double* FS;
-  const double* R;
-  double* PFX;
-  double* PFY;
-  double* PT;
-};
-
-GatherData gather_data(Particles& p, const ContactList& cl) {
-  GatherData g;
+// The per-powder sums (contact/sum_lanes.inc): pairs where it is i, in pair order, then
+// where it is j, in pair order, on every lane set.
+SumData gather_data(Particles& p, const ContactList& cl) {
+  SumData g;
   g.IS = cl.istart.data();
   g.JS = cl.jstart.data();
   g.JP = cl.jpairs.data();
@@ -75,26 +64,11 @@ GatherData gather_data(Particles& p, const ContactList& cl) {
   return g;
 }
 
-// The per-powder sum of its pair forces: pairs where it is i, in pair order, then where
-// it is j, in pair order. Additions only (and one product), so every code path that
-// runs it gives the same bits.
-[[gnu::always_inline]] inline void gather_one(const GatherData& g, std::uint32_t a) {
-  double sx = 0.0, sy = 0.0, ts = 0.0;
-  for (std::uint32_t k = g.IS[a]; k < g.IS[a + 1]; ++k) {
-    sx += g.FX[k];
-    sy += g.FY[k];
-    ts += g.FS[k];
-  }
-  for (std::uint32_t n = g.JS[a]; n < g.JS[a + 1]; ++n) {
-    const std::uint32_t k = g.JP[n];
-    sx -= g.FX[k];
-    sy -= g.FY[k];
-    ts += g.FS[k];
-  }
-  g.PFX[a] = sx;
-  g.PFY[a] = sy;
-  g.PT[a] = g.R[a] * ts;  // torque a_i f_s (MODEL.md "Tangential force")
-}
+struct Summer {
+  SumData g;
+  SumFn fn;
+  void run(std::size_t a0, std::size_t a1) const { fn(g, a0, a1); }
+};
 
 // The force pass's kick of a range of summed powders (integrate/kick.hpp).
 struct PassKicker {
@@ -106,34 +80,38 @@ struct PassKicker {
 // Sums the powders [b, e) whose pairs as j all have i >= lo (computed by this thread),
 // appends the others to deferred, and kicks the summed ones when kick is given. Returns
 // the kick's displacement flag.
-int gather_range(const GatherData& g, const std::uint32_t* I, std::size_t b, std::size_t e, std::size_t lo,
+int gather_range(const Summer& sum, const std::uint32_t* I, std::size_t b, std::size_t e, std::size_t lo,
                  std::vector<std::uint32_t>& deferred, const PassKicker* kick) {
+  const SumData& g = sum.g;
   int over = 0;
-  std::size_t run = b;  // start of the present run of summed powders
+  std::size_t run = b;  // start of the present run of powders to sum
+  auto finish = [&](std::size_t end) {
+    if (run >= end) return;
+    sum.run(run, end);
+    if (kick != nullptr) over |= kick->run(run, end);
+  };
   for (std::size_t a = b; a < e; ++a) {
     const std::uint32_t j0 = g.JS[a];
     if (j0 != g.JS[a + 1] && I[g.JP[j0]] < lo) {  // JP is in pair order: its first pair has the smallest i
       deferred.push_back(static_cast<std::uint32_t>(a));
-      if (kick != nullptr && run < a) over |= kick->run(run, a);
+      finish(a);
       run = a + 1;
-      continue;
     }
-    gather_one(g, static_cast<std::uint32_t>(a));
   }
-  if (kick != nullptr && run < e) over |= kick->run(run, e);
+  finish(e);
   return over;
 }
 
 // Sums the powders idx[0..m) and kicks them (runs of consecutive indices at a time).
-int gather_list(const GatherData& g, const std::uint32_t* idx, std::size_t m, const PassKicker* kick) {
-  for (std::size_t q = 0; q < m; ++q) gather_one(g, idx[q]);
-  if (kick == nullptr) return 0;
+int gather_list(const Summer& sum, const std::uint32_t* idx, std::size_t m, const PassKicker* kick) {
   int over = 0;
   std::size_t s = 0;
   while (s < m) {
     std::size_t e = s + 1;
     while (e < m && idx[e] == idx[e - 1] + 1) ++e;
-    over |= kick->run(idx[s], idx[e - 1] + std::size_t{1});
+    const std::size_t a0 = idx[s], a1 = idx[e - 1] + std::size_t{1};
+    sum.run(a0, a1);
+    if (kick != nullptr) over |= kick->run(a0, a1);
     s = e;
   }
   return over;
@@ -179,16 +157,11 @@ std::size_t pair_forces(const Particles& p, const Box& box, ContactList& cl, con
 
 void gather_forces(Particles& p, const ContactList& cl) {
   const std::size_t n = p.size();
-  const GatherData g = gather_data(p, cl);
+  const Summer sum{gather_data(p, cl), sum_fn()};
   constexpr std::size_t chunk = 256;
   const std::size_t nb = (n + chunk - 1) / chunk;
 #pragma omp parallel for schedule(static) if (n > parallel_min)
-  for (std::size_t b = 0; b < nb; ++b) {
-    std::uint32_t idx[chunk];
-    const std::size_t a0 = b * chunk, a1 = std::min(n, a0 + chunk);
-    for (std::size_t a = a0; a < a1; ++a) idx[a - a0] = static_cast<std::uint32_t>(a);
-    gather_list(g, idx, a1 - a0, nullptr);
-  }
+  for (std::size_t b = 0; b < nb; ++b) sum.run(b * chunk, std::min(n, (b + 1) * chunk));
 }
 
 std::size_t pair_forces_gather(Particles& p, const Box& box, ContactList& cl, const ContactParams& cp, double dt,
@@ -197,7 +170,7 @@ std::size_t pair_forces_gather(Particles& p, const Box& box, ContactList& cl, co
   if (!packed_fresh || cl.packed.size() != p.size()) pack_particles(p, cl);
   const std::size_t n = p.size();
   const PairData q = pair_data(box, cl, advance ? dt : 0.0);
-  const GatherData g = gather_data(p, cl);
+  const Summer sum{gather_data(p, cl), sum_fn()};
   const LawConstants c(cp);
   const BlockFn block = pick_block(cp);
   const std::uint32_t* __restrict IS = cl.istart.data();
@@ -256,7 +229,7 @@ std::size_t pair_forces_gather(Particles& p, const Box& box, ContactList& cl, co
     for (;;) {
       std::size_t e = a;  // powders whose pairs as i all lie below k
       while (e < a1 && IS[e + 1] <= k) ++e;
-      over |= gather_range(g, I, a, e, a0, deferred, kp);
+      over |= gather_range(sum, I, a, e, a0, deferred, kp);
       a = e;
       if (k >= kend) break;
       const std::size_t k1 = std::min(kend, k + pair_block_size);
@@ -273,7 +246,7 @@ std::size_t pair_forces_gather(Particles& p, const Box& box, ContactList& cl, co
     for (std::size_t u = 0; u < T && base < d1; ++u) {
       const auto& list = cl.deferred_scratch[u];
       const std::size_t lo = std::max(d0, base), hi = std::min(d1, base + list.size());
-      if (lo < hi) over |= gather_list(g, list.data() + (lo - base), hi - lo, kp);
+      if (lo < hi) over |= gather_list(sum, list.data() + (lo - base), hi - lo, kp);
       base += list.size();
     }
   }

@@ -17,7 +17,7 @@ for obj in "${objs[@]}"; do
   # Defined text symbols that another object may define too (weak / unique / global).
   syms=$(nm -C --defined-only "$obj")
   bad=$(awk '$2 ~ /^[TWVu]$/ { $1 = ""; $2 = ""; print }' <<< "$syms" | sed 's/^ *//' |
-        grep -v -E '^crumble::(isa_(scalar|avx2|avx512)::|pick_(block|kick|pass)_(scalar|avx2|avx512)\()' |
+        grep -v -E '^crumble::(isa_(scalar|avx2|avx512)::|pick_(block|kick|pass|sum)_(scalar|avx2|avx512)\()' |
         grep -v -E '\b(V4d|V8d|M4|M8)\b' || true)
   n=$(awk '$2 ~ /^[TWVut]$/' <<< "$syms" | wc -l)
   if [[ -n "$bad" ]]; then
