@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "contact/pair_block.hpp"
+#include "support/lane_guard.hpp"
 #include "protocol/bench_system.hpp"
 #include "support/engine_builders.hpp"
 
@@ -25,12 +26,6 @@ void setup(Engine& e, KernelKind k, double chi, FrictionCap cap = FrictionCap::M
   e.init();
 }
 }  // namespace
-
-// Restores the lane set a test changed.
-struct LaneGuard {
-  LaneSet before = lane_set();
-  ~LaneGuard() { set_lane_set(before); }
-};
 
 TEST(PairKernel, FastPathMatchesReference) {
   LaneGuard guard;

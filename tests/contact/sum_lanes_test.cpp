@@ -10,15 +10,12 @@
 #include <vector>
 
 #include "contact/pair_block.hpp"
+#include "support/lane_guard.hpp"
 
 using namespace crumble;
+using crumble::test::LaneGuard;
 
 namespace {
-struct LaneGuard {
-  LaneSet before = lane_set();
-  ~LaneGuard() { set_lane_set(before); }
-};
-
 struct List {
   std::vector<std::uint32_t> is, js, jp;
   std::vector<double> fx, fy, fs, r;

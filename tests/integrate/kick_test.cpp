@@ -10,9 +10,11 @@
 #include <vector>
 
 #include "contact/pair_block.hpp"
+#include "support/lane_guard.hpp"
 #include "integrate/kick.hpp"
 
 using namespace crumble;
+using crumble::test::LaneGuard;
 
 namespace {
 
@@ -48,11 +50,6 @@ struct Arrays {
     k.vx_f = 0.11;
     return k;
   }
-};
-
-struct LaneGuard {
-  LaneSet before = lane_set();
-  ~LaneGuard() { set_lane_set(before); }
 };
 
 }  // namespace

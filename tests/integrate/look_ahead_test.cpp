@@ -6,6 +6,7 @@
 #include <string>
 
 #include "contact/pair_block.hpp"
+#include "support/lane_guard.hpp"
 #include "protocol/bench_system.hpp"
 #include "support/engine_builders.hpp"
 
@@ -13,11 +14,6 @@ using namespace crumble;
 using namespace crumble::test;
 
 namespace {
-struct LaneGuard {
-  LaneSet before = lane_set();
-  ~LaneGuard() { set_lane_set(before); }
-};
-
 void setup(Engine& e) {
   random_packing(e, 14, 12, 1e-4, 0.03, 0.3, 11, false, 1.99, 0.01);
   e.cp = paper_contact(2.0, 8e-5, 5e-5);
