@@ -214,7 +214,10 @@ TEST(Experiment, RampedGrayVelocityChangesAtTheSetRate) {
     // fracture measures its own height, within a few per cent of the relaxation's.)
     EXPECT_LT(worst, 1.1 * V * 100.0 / n) << stage;
     EXPECT_GT(worst, 0.8 * V * 100.0 / n) << stage;
-    EXPECT_NEAR(v.back(), std::string(stage) == "relax" ? -V : V, 1e-6) << stage;
+    // The last interval at the full speed. timeseries.csv's time (9 digits) and gray_dx
+    // (8) give this mean to about 1e-5 of V (the portable build missed 1e-6 m/s by 7%);
+    // one ramp interval changes it by V 100 / n, some per cent of V.
+    EXPECT_NEAR(v.back(), std::string(stage) == "relax" ? -V : V, 1e-4 * V) << stage;
     if (std::string(stage) == "relax") {
       // Each turn starts its stopping distance early: the gray stops at gamma_0 and the
       // half cycle ends back at 0.
