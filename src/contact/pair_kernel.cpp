@@ -77,6 +77,12 @@ struct PassKicker {
   int run(std::size_t i0, std::size_t i1) const { return fn(q, i0, i1); }
 };
 
+// Sums the powders [a0, a1) and kicks them when kick is given; the kick's displacement flag.
+int sum_and_kick(const Summer& sum, const PassKicker* kick, std::size_t a0, std::size_t a1) {
+  sum.run(a0, a1);
+  return kick != nullptr ? kick->run(a0, a1) : 0;
+}
+
 // Sums the powders [b, e) whose pairs as j all have i >= lo (computed by this thread),
 // appends the others to deferred, and kicks the summed ones when kick is given. Returns
 // the kick's displacement flag.
@@ -85,20 +91,15 @@ int gather_range(const Summer& sum, const std::uint32_t* I, std::size_t b, std::
   const SumData& g = sum.g;
   int over = 0;
   std::size_t run = b;  // start of the present run of powders to sum
-  auto finish = [&](std::size_t end) {
-    if (run >= end) return;
-    sum.run(run, end);
-    if (kick != nullptr) over |= kick->run(run, end);
-  };
   for (std::size_t a = b; a < e; ++a) {
     const std::uint32_t j0 = g.JS[a];
     if (j0 != g.JS[a + 1] && I[g.JP[j0]] < lo) {  // JP is in pair order: its first pair has the smallest i
       deferred.push_back(static_cast<std::uint32_t>(a));
-      finish(a);
+      if (run < a) over |= sum_and_kick(sum, kick, run, a);
       run = a + 1;
     }
   }
-  finish(e);
+  if (run < e) over |= sum_and_kick(sum, kick, run, e);
   return over;
 }
 
@@ -109,9 +110,7 @@ int gather_list(const Summer& sum, const std::uint32_t* idx, std::size_t m, cons
   while (s < m) {
     std::size_t e = s + 1;
     while (e < m && idx[e] == idx[e - 1] + 1) ++e;
-    const std::size_t a0 = idx[s], a1 = idx[e - 1] + std::size_t{1};
-    sum.run(a0, a1);
-    if (kick != nullptr) over |= kick->run(a0, a1);
+    over |= sum_and_kick(sum, kick, idx[s], idx[e - 1] + std::size_t{1});
     s = e;
   }
   return over;

@@ -36,6 +36,13 @@
     if ((which >> u) & 1u) _mm512_store_pd(&P[i + u].x, row[u]);
 }
 
+// The lanes of l whose byte in a (groups, skip marks) is v; the lanes past l's end: none.
+template <bool Full>
+[[gnu::always_inline]] inline M8 lanes_equal(const Lanes<Full>& l, const std::uint8_t* a, std::uint8_t v) {
+  const __m128i b = Full ? _mm_loadl_epi64(reinterpret_cast<const __m128i*>(a + l.k)) : _mm_maskz_loadu_epi8(l.m, a + l.k);
+  return M8{static_cast<__mmask8>(_mm_cmpeq_epi8_mask(b, _mm_set1_epi8(static_cast<char>(v))) & l.m)};
+}
+
 // The lines i.. i + nv - 1 as one vector per field (the lanes past nv repeat line i).
 [[gnu::always_inline]] inline void load_lines8(const PackedParticle* P, std::size_t i, std::size_t nv, V8d& x,
                                                V8d& y, V8d& vx, V8d& vy, V8d& r, V8d& w) {
@@ -54,9 +61,8 @@ template <bool Drift, bool Full>
   auto ld = [&](const double* a) { return l.load(a); };
   auto st = [&](double* a, V8d v) { l.store(a, v); };
   const V8d zero(0.0);
-  const __m128i g = Full ? _mm_loadl_epi64(reinterpret_cast<const __m128i*>(q.G + i)) : _mm_maskz_loadu_epi8(m, q.G + i);
-  const M8 free{static_cast<__mmask8>(_mm_cmpeq_epi8_mask(g, _mm_set1_epi8(static_cast<char>(Group::Free))))};
-  const M8 rig{static_cast<__mmask8>(_mm_cmpeq_epi8_mask(g, _mm_set1_epi8(static_cast<char>(Group::Rigid))))};
+  const M8 free = lanes_equal(l, q.G, static_cast<std::uint8_t>(Group::Free));
+  const M8 rig = lanes_equal(l, q.G, static_cast<std::uint8_t>(Group::Rigid));
   const V8d im = ld(q.IM);
   const V8d vx = ld(q.VX) + q.h * ld(q.FX) * im;
   const V8d vy = ld(q.VY) + q.h * ld(q.FY) * im;
@@ -90,15 +96,11 @@ template <bool Ahead, bool Full>
   const __mmask8 m = l.m;
   auto ld = [&](const double* a) { return l.load(a); };
   auto st = [&](double* a, V8d v) { l.store(a, v); };
-  auto bytes = [&](const std::uint8_t* a) {
-    return Full ? _mm_loadl_epi64(reinterpret_cast<const __m128i*>(a + i)) : _mm_maskz_loadu_epi8(m, a + i);
-  };
   const V8d zero(0.0);
   V8d x, y, vx, vy, r, w;
   load_lines8(q.P, i, Full ? 8 : static_cast<std::size_t>(__builtin_popcount(m)), x, y, vx, vy, r, w);
-  const __m128i g = bytes(q.G);
-  const M8 free{static_cast<__mmask8>(_mm_cmpeq_epi8_mask(g, _mm_set1_epi8(static_cast<char>(Group::Free))))};
-  const M8 rig{static_cast<__mmask8>(_mm_cmpeq_epi8_mask(g, _mm_set1_epi8(static_cast<char>(Group::Rigid))))};
+  const M8 free = lanes_equal(l, q.G, static_cast<std::uint8_t>(Group::Free));
+  const M8 rig = lanes_equal(l, q.G, static_cast<std::uint8_t>(Group::Rigid));
   const V8d im = ld(q.IM), fx = ld(q.FX), fy = ld(q.FY), t = ld(q.T), ii = ld(q.II);
   const V8d vx1 = select(free, vx + q.h * fx * im, select(rig, V8d(q.vx_r), V8d(q.vx_f)));
   const V8d vy1 = select(free, vy + q.h * fy * im, select(rig, V8d(q.vy_r), zero));
@@ -111,8 +113,7 @@ template <bool Ahead, bool Full>
   if constexpr (!Ahead) {
     return false;
   } else {
-    const M8 skip{static_cast<__mmask8>(_mm_cmpneq_epi8_mask(bytes(q.S), _mm_setzero_si128()))};
-    const M8 look{static_cast<__mmask8>(free.m & ~skip.m & m)};
+    const M8 look = free & lanes_equal(l, q.S, 0);  // free and not left out
     const V8d vx2 = vx1 + q.h * fx * im, vy2 = vy1 + q.h * fy * im, w2 = w1 + q.h * t * ii;
     const V8d x2 = x + q.dt * vx2, y2 = y + q.dt * vy2;
     const V8d ex = x2 - ld(q.X0), ey = y2 - ld(q.Y0);
@@ -165,6 +166,26 @@ int pass_lanes(const PassKick& q, std::size_t i0, std::size_t i1) {
     }
 }
 
+// The lanes of l whose byte in a (groups, skip marks) is v; the lanes past l's end: none.
+template <bool Full>
+[[gnu::always_inline]] inline M4 lanes_equal(const Lanes<Full>& l, const std::uint8_t* a, std::uint8_t v) {
+  std::uint8_t b[4] = {0, 0, 0, 0};
+  for (std::size_t u = 0; u < l.nv; ++u) b[u] = a[l.k + u];
+  std::int32_t b4;
+  __builtin_memcpy(&b4, b, 4);
+  const __m256i g = _mm256_cvtepu8_epi64(_mm_cvtsi32_si128(b4));
+  return M4{_mm256_castsi256_pd(_mm256_cmpeq_epi64(g, _mm256_set1_epi64x(v)))} & l.valid();
+}
+
+// The lines i.. i + nv - 1 as one vector per field (the lanes past nv repeat line i).
+[[gnu::always_inline]] inline void load_lines4(const PackedParticle* P, std::size_t i, std::size_t nv, V4d& x,
+                                               V4d& y, V4d& vx, V4d& vy, V4d& r, V4d& w) {
+  std::uint32_t idx[4];
+  for (std::uint32_t u = 0; u < 4; ++u) idx[u] = static_cast<std::uint32_t>(i + (u < nv ? u : 0));
+  V4d wr;
+  load_packed(P, idx, x, y, vx, vy, wr, r, &w);
+}
+
 // 4 powders from l.k on (the first l.nv; all 4 when Full): kick8's arithmetic on V4d.
 template <bool Drift, bool Full>
 [[gnu::always_inline]] inline bool kick4(const KickDrift& q, const Lanes<Full>& l) {
@@ -172,13 +193,8 @@ template <bool Drift, bool Full>
   auto ld = [&](const double* a) { return l.load(a); };
   auto st = [&](double* a, V4d v) { l.store(a, v); };
   const V4d zero(0.0);
-  std::uint8_t gb[4] = {0, 0, 0, 0};
-  for (std::size_t u = 0; u < nv; ++u) gb[u] = q.G[i + u];
-  std::int32_t g4;
-  __builtin_memcpy(&g4, gb, 4);
-  const __m256i g = _mm256_cvtepu8_epi64(_mm_cvtsi32_si128(g4));
-  const M4 free{_mm256_castsi256_pd(_mm256_cmpeq_epi64(g, _mm256_set1_epi64x(static_cast<long long>(Group::Free))))};
-  const M4 rig{_mm256_castsi256_pd(_mm256_cmpeq_epi64(g, _mm256_set1_epi64x(static_cast<long long>(Group::Rigid))))};
+  const M4 free = lanes_equal(l, q.G, static_cast<std::uint8_t>(Group::Free));
+  const M4 rig = lanes_equal(l, q.G, static_cast<std::uint8_t>(Group::Rigid));
   const V4d im = ld(q.IM);
   const V4d vx = ld(q.VX) + q.h * ld(q.FX) * im;
   const V4d vy = ld(q.VY) + q.h * ld(q.FY) * im;
@@ -210,22 +226,11 @@ template <bool Ahead, bool Full>
   const std::size_t i = l.k, nv = l.nv;
   auto ld = [&](const double* a) { return l.load(a); };
   auto st = [&](double* a, V4d v) { l.store(a, v); };
-  auto lanes_of = [&](const std::uint8_t* a, std::uint8_t value) {  // lanes whose byte is value
-    unsigned bits = 0;
-    for (std::size_t u = 0; u < nv; ++u) bits |= (a[i + u] == value ? 1u : 0u) << u;
-    return bits;
-  };
-  auto mask = [](unsigned bits) {
-    const __m256i b = _mm256_and_si256(_mm256_set1_epi64x(bits), _mm256_set_epi64x(8, 4, 2, 1));
-    return M4{_mm256_castsi256_pd(_mm256_cmpeq_epi64(b, _mm256_set_epi64x(8, 4, 2, 1)))};
-  };
   const V4d zero(0.0);
-  std::uint32_t idx[4];
-  for (std::uint32_t u = 0; u < 4; ++u) idx[u] = static_cast<std::uint32_t>(i + (u < nv ? u : 0));
-  V4d x, y, vx, vy, wr, r, w;
-  load_packed(q.P, idx, x, y, vx, vy, wr, r, &w);
-  const unsigned free_bits = lanes_of(q.G, static_cast<std::uint8_t>(Group::Free));
-  const M4 free = mask(free_bits), rig = mask(lanes_of(q.G, static_cast<std::uint8_t>(Group::Rigid)));
+  V4d x, y, vx, vy, r, w;
+  load_lines4(q.P, i, nv, x, y, vx, vy, r, w);
+  const M4 free = lanes_equal(l, q.G, static_cast<std::uint8_t>(Group::Free));
+  const M4 rig = lanes_equal(l, q.G, static_cast<std::uint8_t>(Group::Rigid));
   const V4d im = ld(q.IM), fx = ld(q.FX), fy = ld(q.FY), t = ld(q.T), ii = ld(q.II);
   const V4d vx1 = select(free, vx + q.h * fx * im, select(rig, V4d(q.vx_r), V4d(q.vx_f)));
   const V4d vy1 = select(free, vy + q.h * fy * im, select(rig, V4d(q.vy_r), zero));
@@ -238,12 +243,12 @@ template <bool Ahead, bool Full>
   if constexpr (!Ahead) {
     return false;
   } else {
-    const unsigned look_bits = free_bits & ~lanes_of(q.S, 1);
+    const M4 look = free & lanes_equal(l, q.S, 0);  // free and not left out
     const V4d vx2 = vx1 + q.h * fx * im, vy2 = vy1 + q.h * fy * im, w2 = w1 + q.h * t * ii;
     const V4d x2 = x + q.dt * vx2, y2 = y + q.dt * vy2;
     const V4d ex = x2 - ld(q.X0), ey = y2 - ld(q.Y0);
-    const M4 far = (ex * ex + ey * ey > q.lim) & mask(look_bits);
-    store_lines4(q.P, i, look_bits, x2, y2, vx2, vy2, w2 * r, r, w2);
+    const M4 far = (ex * ex + ey * ey > q.lim) & look;
+    store_lines4(q.P, i, look.bits(), x2, y2, vx2, vy2, w2 * r, r, w2);
     return any(far);
   }
 }
