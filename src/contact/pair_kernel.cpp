@@ -83,17 +83,19 @@ int sum_and_kick(const Summer& sum, const PassKicker* kick, std::size_t a0, std:
   return kick != nullptr ? kick->run(a0, a1) : 0;
 }
 
-// Sums the powders [b, e) whose pairs as j all have i >= lo (computed by this thread),
+// Sums the powders [b, e) whose pairs as j all come from this thread's pairs (pair
+// index >= k0, i.e. i >= the thread's first powder, as the pairs are sorted by i),
 // appends the others to deferred, and kicks the summed ones when kick is given. Returns
 // the kick's displacement flag.
-int gather_range(const Summer& sum, const std::uint32_t* I, std::size_t b, std::size_t e, std::size_t lo,
+int gather_range(const Summer& sum, std::size_t b, std::size_t e, std::uint32_t k0,
                  std::vector<std::uint32_t>& deferred, const PassKicker* kick) {
+  if (k0 == 0) return sum_and_kick(sum, kick, b, e);  // the first thread: nothing to wait for
   const SumData& g = sum.g;
   int over = 0;
   std::size_t run = b;  // start of the present run of powders to sum
   for (std::size_t a = b; a < e; ++a) {
     const std::uint32_t j0 = g.JS[a];
-    if (j0 != g.JS[a + 1] && I[g.JP[j0]] < lo) {  // JP is in pair order: its first pair has the smallest i
+    if (j0 != g.JS[a + 1] && g.JP[j0] < k0) {  // JP is in pair order: its first pair has the smallest i
       deferred.push_back(static_cast<std::uint32_t>(a));
       if (run < a) over |= sum_and_kick(sum, kick, run, a);
       run = a + 1;
@@ -173,7 +175,6 @@ std::size_t pair_forces_gather(Particles& p, const Box& box, ContactList& cl, co
   const LawConstants c(cp);
   const BlockFn block = pick_block(cp);
   const std::uint32_t* __restrict IS = cl.istart.data();
-  const std::uint32_t* __restrict I = cl.i.data();
   const int nt = n > parallel_min ? omp_get_max_threads() : 1;
   if (cl.deferred_scratch.size() < static_cast<std::size_t>(nt)) cl.deferred_scratch.resize(nt);
   PassKicker kq{};
@@ -228,7 +229,7 @@ std::size_t pair_forces_gather(Particles& p, const Box& box, ContactList& cl, co
     for (;;) {
       std::size_t e = a;  // powders whose pairs as i all lie below k
       while (e < a1 && IS[e + 1] <= k) ++e;
-      over |= gather_range(sum, I, a, e, a0, deferred, kp);
+      if (a < e) over |= gather_range(sum, a, e, IS[a0], deferred, kp);
       a = e;
       if (k >= kend) break;
       const std::size_t k1 = std::min(kend, k + pair_block_size);
