@@ -27,7 +27,8 @@
 
 #if defined(CRUMBLE_AVX512)
 
-[[gnu::optimize("no-tree-vectorize")]] void sum_lanes(const SumData& g, std::size_t a0, std::size_t a1) {
+[[gnu::optimize("no-tree-vectorize")]] void sum_lanes(const SumData& gref, std::size_t a0, std::size_t a1) {
+  const SumData g = gref;  // a local copy: the stores below cannot alias it
   auto ld32 = [](const std::uint32_t* p) { return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)); };
   const __m512d zero = _mm512_setzero_pd();
   std::size_t a = a0;
@@ -63,7 +64,8 @@
 
 #elif defined(CRUMBLE_AVX2)
 
-[[gnu::optimize("no-tree-vectorize")]] void sum_lanes(const SumData& g, std::size_t a0, std::size_t a1) {
+[[gnu::optimize("no-tree-vectorize")]] void sum_lanes(const SumData& gref, std::size_t a0, std::size_t a1) {
+  const SumData g = gref;  // a local copy: the stores below cannot alias it
   auto ld32 = [](const std::uint32_t* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)); };
   const __m256d zero = _mm256_setzero_pd();
   std::size_t a = a0;
@@ -101,7 +103,8 @@
 
 #else
 
-[[gnu::optimize("no-tree-vectorize")]] void sum_lanes(const SumData& g, std::size_t a0, std::size_t a1) {
+[[gnu::optimize("no-tree-vectorize")]] void sum_lanes(const SumData& gref, std::size_t a0, std::size_t a1) {
+  const SumData g = gref;  // a local copy: the stores below cannot alias it
   for (std::size_t a = a0; a < a1; ++a) sum_one(g, a);
 }
 
