@@ -140,21 +140,29 @@ TEST(Compress, IsotropicRemapIsUniformInBothDirectionsBeforeContact) {
 }
 
 TEST(Compress, IsotropicBringsBothPressuresToPe) {
-  InProcess r("iso_rest", {"stage.compress.mode=\"isotropic\""});
-  auto& e = r.x->engine();
-  const double L0 = e.box.lx();
-  ASSERT_EQ(r.x->run(), 0);
-  const auto log = slurp(r.dir / "log.txt");
-  ASSERT_NE(log.find("stage compress ended: at rest"), std::string::npos) << log;
-  ASSERT_NE(log.find("mean P_xx"), std::string::npos) << log;
-  EXPECT_LT(e.box.lx(), 0.97 * L0);  // the width shrank
-  // The captured contacts chatter (velocity rule, chi = 2): single steps swing by tens of
-  // per cent, so the window means the criterion used are the measure.
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(mean wall force ([0-9.]+) of P_e, mean P_xx ([0-9.]+) of P_e)")))
-      << log;
-  EXPECT_NEAR(std::stod(m[1]), 1.0, 0.05);
-  EXPECT_NEAR(std::stod(m[2]), 1.0, 0.05);
+  // Under the velocity rule P_xx alternates from step to step here (about 0.5 and 1.44
+  // of P_e at seed 1): its window mean is taken over every step. Sampled only at the
+  // checks (every 500 steps, always the same phase), seeds 1 and 2 never came to rest
+  // within the time limit (0.0725 s) and seed 5 took 0.041 s; now each takes 5-6 ms,
+  // as the affine mode does.
+  for (const char* seed : {"5", "1", "2"}) {
+    SCOPED_TRACE(seed);
+    InProcess r(std::string("iso_rest_") + seed, {"stage.compress.mode=\"isotropic\"", std::string("sample.seed=") + seed});
+    auto& e = r.x->engine();
+    const double L0 = e.box.lx();
+    ASSERT_EQ(r.x->run(), 0);
+    const auto log = slurp(r.dir / "log.txt");
+    ASSERT_NE(log.find("stage compress ended: at rest"), std::string::npos) << log;
+    EXPECT_LT(e.box.lx(), 0.97 * L0);  // the width shrank
+    // The captured contacts chatter (velocity rule, chi = 2): single steps swing by tens of
+    // per cent, so the window means the criterion used are the measure.
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(mean wall force ([0-9.]+) of P_e, mean P_xx ([0-9.]+) of P_e after [0-9]+ steps \(([0-9.e-]+) s simulated)")))
+        << log;
+    EXPECT_NEAR(std::stod(m[1]), 1.0, 0.05);
+    EXPECT_NEAR(std::stod(m[2]), 1.0, 0.05);
+    EXPECT_LT(std::stod(m[3]), 0.015) << "rest came late: the P_xx window mean is aliased again?";
+  }
 }
 
 TEST(Compress, IsotropicClosesAHexagonalGridIntoACrystal) {

@@ -23,7 +23,7 @@ class AffineMode : public CompressMode {
   double rate_ = 0.0;    // vertical compression rate, > 0 compresses [1/s]
   double rate_x_ = 0.0;  // isotropic: horizontal compression rate [1/s]
   double pxx_ = -1.0;    // isotropic: last P_xx / P_e (contact virial; < 0: none yet)
-  double pxx_sum_ = 0.0; // isotropic: this rest window's sum of P_xx / P_e
+  double pxx_sum_ = 0.0; // isotropic: this rest window's sum of P_xx / P_e over its steps
 };
 
 }  // namespace crumble

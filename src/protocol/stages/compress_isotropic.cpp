@@ -3,7 +3,9 @@
 // horizontal pressure P_xx = W_xx / (L H) from the contact virial W_xx = sum l_x F_x
 // (contacts only: the kinetic part is negligible near rest). No front, and the
 // horizontal gaps of the grid close as well as the vertical ones. At rest also needs
-// the window's mean P_xx within rest_pressure_tol of P_e.
+// the window's mean P_xx within rest_pressure_tol of P_e: the mean over every step, as
+// under the velocity rule P_xx can alternate from step to step (0.5 and 1.44 of P_e
+// at a 16 x 16 grid's rest), which the checks' even stride alone would see as 0.5.
 #include <algorithm>
 
 #include <fmt/format.h>
@@ -25,9 +27,8 @@ class IsotropicMode : public AffineMode {
   std::string rest_words(const StageConfig& sc) const override {
     return sc.text("rest_criterion") == "motion" ? " and P_xx too" : "";
   }
-  void sample(const StageContext& x) override { pxx_sum_ += pxx_over_pe(x); }
-  double window_load(double samples) override {
-    const double v = pxx_sum_ / samples;
+  double window_load(double steps) override {
+    const double v = pxx_sum_ / steps;
     pxx_sum_ = 0.0;
     return v;
   }
@@ -46,6 +47,7 @@ class IsotropicMode : public AffineMode {
     auto& p = e.p;
     const double L = e.box.lx(), xlo = e.box.xlo;
     pxx_ = pxx_over_pe(x);
+    pxx_sum_ += pxx_;  // the rest window's mean, over every step (window_load)
     rate_x_ = (touch ? sc.real("affine_speed") / L : sc.real("rate_max")) * std::clamp(1.0 - pxx_, -1.0, 1.0);
     const double sxr = 1.0 - rate_x_ * e.set.dt;
     const std::size_t n = p.size();

@@ -29,10 +29,11 @@ class CompressMode {
   virtual void before_step(StageContext&, const StageConfig&) {}
   // before_step moves free powders (Stage::moves_powders).
   virtual bool moves_powders() const { return false; }
-  // Rest criterion: sampled with the wall force at every check; window_load() is the
-  // window's mean of the mode's own load over P_e (1: none), and starts a new window.
-  virtual void sample(const StageContext&) {}
-  virtual double window_load(double /*samples*/) { return 1.0; }
+  // Rest criterion: window_load(steps) is the mean of the mode's own load over P_e
+  // (1: none) over the window's steps, and starts a new window. The mode sums it in
+  // before_step, every step: sampled only at the checks, a load that alternates from
+  // step to step (the velocity rule's chatter) would be aliased by their stride.
+  virtual double window_load(double /*steps*/) { return 1.0; }
   virtual std::string rest_note(double /*load*/) const { return {}; }
   virtual std::string end_note(const StageContext&) const { return {}; }
   virtual std::string progress_note() const { return {}; }
