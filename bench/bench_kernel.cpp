@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "analysis/box_count.hpp"
+#include "contact/lanes.hpp"
 #include "contact/pair_kernel.hpp"
 #include "io/config.hpp"
 #include "io/log.hpp"
@@ -111,6 +112,66 @@ void BM_Rebuild(benchmark::State& st) {
   st.counters["pairs"] = static_cast<double>(e.contacts().size());
 }
 BENCHMARK(BM_Rebuild)->Unit(benchmark::kMillisecond);
+
+// The divider's throughput per lane with the widest lanes this build targets
+// (contact/lanes.hpp): Arg 0 a square root, 1 a division, of 4,096 independent values
+// in L1 of the bench's magnitudes (r^2, overlaps). The pair law needs two of each per pair
+// (sqrt r^2, 1/r, sqrt d, the friction cap's division), so 2 (sqrt + div) is the
+// divider's floor per pair: docs/performance.md, "The tenth session".
+// (GCC 12 warns that the undefined pass-through operand of _mm512_sqrt_pd "may be used
+// uninitialized", as in contact/pair_block.inc: it is not used.)
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+void BM_Divider(benchmark::State& st) {
+#if defined(CRUMBLE_AVX512)
+  using V = crumble::V8d;
+  constexpr int w = 8;
+  auto load = [](const double* p) { return V(_mm512_loadu_pd(p)); };
+  auto sum = [](V a) {
+    double t[8];
+    _mm512_storeu_pd(t, a.v);
+    return t[0] + t[1] + t[2] + t[3] + t[4] + t[5] + t[6] + t[7];
+  };
+#elif defined(CRUMBLE_AVX2)
+  using V = crumble::V4d;
+  constexpr int w = 4;
+  auto load = [](const double* p) { return V(_mm256_loadu_pd(p)); };
+  auto sum = [](V a) {
+    double t[4];
+    _mm256_storeu_pd(t, a.v);
+    return t[0] + t[1] + t[2] + t[3];
+  };
+#else
+  using V = double;
+  constexpr int w = 1;
+  auto load = [](const double* p) { return *p; };
+  auto sum = [](V a) { return a; };
+#endif
+  constexpr int n = 4096;
+  std::vector<double> x(n);
+  for (int i = 0; i < n; ++i) x[i] = 1e-10 * (1.0 + 0.37 * std::sin(0.1 * i));  // ~ (10 um)^2
+  const bool div = st.range(0) == 1;
+  for (auto _ : st) {
+    V a0(0.0), a1(0.0);  // two accumulators: the adds' latency stays hidden
+    if (div) {
+      for (int i = 0; i < n; i += 2 * w) {
+        a0 = a0 + V(1.0) / load(&x[i]);
+        a1 = a1 + V(1.0) / load(&x[i + w]);
+      }
+    } else {
+      for (int i = 0; i < n; i += 2 * w) {
+        a0 = a0 + crumble::lane_sqrt(load(&x[i]));
+        a1 = a1 + crumble::lane_sqrt(load(&x[i + w]));
+      }
+    }
+    benchmark::DoNotOptimize(sum(a0 + a1));
+  }
+  st.counters["lanes"] = w;
+  st.counters["ns_per_value"] =
+      benchmark::Counter(static_cast<double>(n) * st.iterations(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_Divider)->Arg(0)->Arg(1);
 
 }  // namespace
 
