@@ -128,45 +128,38 @@ void BM_Divider(benchmark::State& st) {
   using V = crumble::V8d;
   constexpr int w = 8;
   auto load = [](const double* p) { return V(_mm512_loadu_pd(p)); };
-  auto sum = [](V a) {
-    double t[8];
-    _mm512_storeu_pd(t, a.v);
-    return t[0] + t[1] + t[2] + t[3] + t[4] + t[5] + t[6] + t[7];
-  };
+  auto store = [](double* p, V a) { _mm512_storeu_pd(p, a.v); };
 #elif defined(CRUMBLE_AVX2)
   using V = crumble::V4d;
   constexpr int w = 4;
   auto load = [](const double* p) { return V(_mm256_loadu_pd(p)); };
-  auto sum = [](V a) {
-    double t[4];
-    _mm256_storeu_pd(t, a.v);
-    return t[0] + t[1] + t[2] + t[3];
-  };
+  auto store = [](double* p, V a) { _mm256_storeu_pd(p, a.v); };
 #else
   using V = double;
   constexpr int w = 1;
   auto load = [](const double* p) { return *p; };
-  auto sum = [](V a) { return a; };
+  auto store = [](double* p, V a) { *p = a; };
 #endif
+  auto sum = [&](V a) {
+    double t[w], s = 0.0;
+    store(t, a);
+    for (double v : t) s += v;
+    return s;
+  };
   constexpr int n = 4096;
   std::vector<double> x(n);
   for (int i = 0; i < n; ++i) x[i] = 1e-10 * (1.0 + 0.37 * std::sin(0.1 * i));  // ~ (10 um)^2
-  const bool div = st.range(0) == 1;
-  for (auto _ : st) {
-    V a0(0.0), a1(0.0);  // two accumulators: the adds' latency stays hidden
-    if (div) {
-      for (int i = 0; i < n; i += 2 * w) {
-        a0 = a0 + V(1.0) / load(&x[i]);
-        a1 = a1 + V(1.0) / load(&x[i + w]);
-      }
-    } else {
-      for (int i = 0; i < n; i += 2 * w) {
-        a0 = a0 + crumble::lane_sqrt(load(&x[i]));
-        a1 = a1 + crumble::lane_sqrt(load(&x[i + w]));
-      }
+  auto pass = [&](auto op) {  // two accumulators: the adds' latency stays hidden
+    V a0(0.0), a1(0.0);
+    for (int i = 0; i < n; i += 2 * w) {
+      a0 = a0 + op(load(&x[i]));
+      a1 = a1 + op(load(&x[i + w]));
     }
-    benchmark::DoNotOptimize(sum(a0 + a1));
-  }
+    return sum(a0 + a1);
+  };
+  const bool div = st.range(0) == 1;
+  for (auto _ : st)
+    benchmark::DoNotOptimize(div ? pass([](V v) { return V(1.0) / v; }) : pass([](V v) { return crumble::lane_sqrt(v); }));
   st.counters["lanes"] = w;
   st.counters["ns_per_value"] =
       benchmark::Counter(static_cast<double>(n) * st.iterations(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
