@@ -70,7 +70,8 @@ void BM_GatherFrom(benchmark::State& st) {
     const std::filesystem::path ck(from);
     quiet.quiet = true;
     ps = crumble::load_config((ck.parent_path() / "config.toml").string());
-    x = new crumble::Experiment(crumble::Experiment::load(ps, ck.parent_path().string(), ck.filename().string(), quiet));
+    x = new crumble::Experiment(
+        crumble::Experiment::load(ps, ck.parent_path().string(), ck.filename().string(), quiet));
   }
   auto& e = x->engine();
   for (auto _ : st) crumble::gather_forces(e.p, e.contacts());
@@ -159,10 +160,11 @@ void BM_Divider(benchmark::State& st) {
   };
   const bool div = st.range(0) == 1;
   for (auto _ : st)
-    benchmark::DoNotOptimize(div ? pass([](V v) { return V(1.0) / v; }) : pass([](V v) { return crumble::lane_sqrt(v); }));
+    benchmark::DoNotOptimize(div ? pass([](V v) { return V(1.0) / v; })
+                                 : pass([](V v) { return crumble::lane_sqrt(v); }));
   st.counters["lanes"] = w;
-  st.counters["ns_per_value"] =
-      benchmark::Counter(static_cast<double>(n) * st.iterations(), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["ns_per_value"] = benchmark::Counter(static_cast<double>(n) * st.iterations(),
+                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_Divider)->Arg(0)->Arg(1);
 
