@@ -94,7 +94,8 @@ bool CompressStage::motion_sample(StageContext& x, const StageConfig& sc, std::s
   }
   wall_sum_ += hi.y - wall_mean_;
   force_sum_ += hi.contact_force / (hi.pressure * e.box.lx());
-  const double T = static_cast<double>(sc.integer("check_every")) * e.set.dt;
+  const double every = static_cast<double>(sc.integer("check_every"));  // steps per sample
+  const double T = every * e.set.dt;
   if (static_cast<double>(++samples_) * T < sc.real("rest_window")) return false;
   // Window done: compare its mean positions with the previous window's. Rattlers
   // (fewer than 2 contacts now: no part of the force network) are not counted; without
@@ -117,7 +118,7 @@ bool CompressStage::motion_sample(StageContext& x, const StageConfig& sc, std::s
   const double vw = std::fabs(wall_sum_ / n) / (n * T);
   wall_mean_ += wall_sum_ / n;
   const double load = force_sum_ / n;  // mean wall force over P_e x width
-  const double load_x = mode_->window_load(n * static_cast<double>(sc.integer("check_every")));
+  const double load_x = mode_->window_load(n * every);  // the window's steps
   wall_sum_ = force_sum_ = 0.0;
   samples_ = 0;
   ++windows_;
