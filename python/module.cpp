@@ -12,6 +12,7 @@
 
 #include "analysis/box_count.hpp"
 #include "analysis/breakpoint.hpp"
+#include "analysis/kink_or_smooth.hpp"
 #include "analysis/cracks.hpp"
 #include "analysis/fragments.hpp"
 #include "analysis/free_area.hpp"
@@ -315,6 +316,28 @@ PYBIND11_MODULE(_crumble, m) {
         return d;
       },
       py::arg("x"), py::arg("y"), py::arg("min_side") = 2);
+  m.def(
+      "kink_or_smooth",
+      [](DoubleIn x, DoubleIn y, int boot, std::uint64_t seed) {
+        const KinkOrSmooth k = kink_or_smooth(span_of(x), span_of(y));
+        py::dict d;
+        d["breakpoint"] = k.kink.breakpoint, d["slope_left"] = k.kink.slope_left;
+        d["slope_right"] = k.kink.slope_right, d["kink_aicc"] = k.kink_aicc, d["smooth_degree"] = k.smooth_degree;
+        d["smooth_aicc"] = k.smooth_aicc, d["delta_aicc"] = k.delta_aicc, d["n"] = k.n;
+        if (boot > 0) {
+          std::map<double, std::vector<double>> by;
+          const auto xs = span_of(x), ys = span_of(y);
+          for (std::size_t i = 0; i < xs.size(); ++i) by[xs[i]].push_back(ys[i]);
+          const KinkBootstrap b = bootstrap_kink(by, boot, seed);
+          d["kink_share"] = b.kink_share, d["breakpoint_sd"] = b.breakpoint_sd;
+          d["breakpoint_p16"] = b.breakpoint_p16, d["breakpoint_p84"] = b.breakpoint_p84;
+        }
+        return d;
+      },
+      py::arg("x"), py::arg("y"), py::arg("bootstrap") = 0, py::arg("seed") = 12345,
+      "Sudden or gradual: every seed's value y against Delta x, the two-segment fit against the best "
+      "polynomial of degree 1-3 by AICc (delta_aicc > 0 favours the kink); with bootstrap > 0, resamples of "
+      "each x's values give kink_share and the breakpoint's spread.");
   m.def(
       "fit_line",
       [](DoubleIn x, DoubleIn y) {

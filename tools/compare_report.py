@@ -8,8 +8,10 @@ Each DIR holds runs named chiC_deltaD_seedS/ (a sweep's output directory); only 
 screening's points chi in {1, 3, 5} x Delta in {0, 1, 3} are read, so a full sweep can
 stand beside a 27-run comparison point. Then where the cracks are: the share of the crack
 powders in the lowest and the highest tenth of the sample per Delta, over chi and seeds
-(failure along a boundary layer). Last, what each set costs: the mean steps and
-simulated time of each stage over its runs.
+(failure along a boundary layer). Then the damage before the fracture: the share of
+the free powders that lost a contact of the formed network before the fracture began
+(summary.json's prefracture_damaged_fraction, in percent), per point. Last, what each
+set costs: the mean steps and simulated time of each stage over its runs.
 """
 import argparse
 import os
@@ -58,6 +60,16 @@ def main(argv=None):
             t = [x for c in chis for x in vals(runs, c, d, "crack_top_fraction")]
             cells.append(f"{ms(b)} / {ms(t)}")
         L.append(f"| {name} | " + " | ".join(cells) + " |")
+    # The damage before the fracture, % of the free powders, per point.
+    if any(vals(runs, c, d, "prefracture_damaged_fraction") for runs in data.values() for c, d in POINTS):
+        L += ["", "| chi | Delta | " + " | ".join(f"{n}: damaged before fracture, %" for n in data) + " |",
+              "| --- | --- | " + " | ".join("---" for _ in data) + " |"]
+        for c, d in POINTS:
+            cells = [ms([100.0 * x for x in vals(runs, c, d, "prefracture_damaged_fraction")]) for runs in data.values()]
+            L.append(f"| {c:g} | {d:g} | " + " | ".join(cells) + " |")
+        cells = [ms([100.0 * x for c, d in POINTS for x in vals(runs, c, d, "prefracture_damaged_fraction")])
+                 for runs in data.values()]
+        L.append("| all | all | " + " | ".join(cells) + " |")
     # What each set costs: steps and simulated time of each stage (summary.json stages[]).
     types = []
     for runs in data.values():

@@ -127,6 +127,8 @@ def read_breakpoints(sweep_dir):
         return {}
     table = {}
     for row in read_csv(path, BREAKPOINT_COLUMNS):
+        if row.get("measure") not in (None, "", "free_area_fraction"):
+            continue  # the rows of the other measures (sudden or gradual)
         chi = to_float(row["chi"])
         if math.isfinite(chi):
             table[key(chi)] = (to_float(row["delta_g"]),

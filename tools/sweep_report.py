@@ -71,14 +71,28 @@ def report(sweep_dir):
               "| chi | Delta_g | bootstrap mean ± sd | 16th-84th percentile | slope left / right (per %) |",
               "| --- | --- | --- | --- | --- |"]
         with open(bp_path) as f:
-            for b in csv.DictReader(f):
-                g = num(b["delta_g"])
-                if g is None:
-                    L.append(f"| {float(b['chi']):g} | - (too few Delta values) | | | |")
-                    continue
-                L.append(f"| {float(b['chi']):g} | {g:.2f} | {num(b['delta_g_boot_mean']):.2f} ± "
-                         f"{num(b['delta_g_boot_sd']):.2f} | {num(b['delta_g_p16']):.2f}-{num(b['delta_g_p84']):.2f} | "
-                         f"{num(b['slope_left']):.4f} / {num(b['slope_right']):.4f} |")
+            rows = list(csv.DictReader(f))
+        shape = [b for b in rows if b.get("measure") and num(b.get("delta_aicc", "")) is not None]
+        for b in rows:
+            if b.get("measure") not in (None, "", "free_area_fraction"):
+                continue  # the other measures' rows: the table below
+            g = num(b["delta_g"])
+            if g is None:
+                L.append(f"| {float(b['chi']):g} | - (too few Delta values) | | | |")
+                continue
+            L.append(f"| {float(b['chi']):g} | {g:.2f} | {num(b['delta_g_boot_mean']):.2f} ± "
+                     f"{num(b['delta_g_boot_sd']):.2f} | {num(b['delta_g_p16']):.2f}-{num(b['delta_g_p84']):.2f} | "
+                     f"{num(b['slope_left']):.4f} / {num(b['slope_right']):.4f} |")
+        if shape:
+            L += ["", "Sudden or gradual (every seed's value against Delta: the two-segment fit against the best "
+                  "polynomial of degree 1-3 by AICc; delta AICc > 0 favours the kink, > 2 clearly; kink share: "
+                  "of the bootstrap resamples over seeds):", "",
+                  "| measure | chi | delta AICc | smooth degree | kink share | breakpoint ± sd |",
+                  "| --- | --- | --- | --- | --- | --- |"]
+            for b in shape:
+                L.append(f"| {b['measure']} | {float(b['chi']):g} | {num(b['delta_aicc']):.1f} | "
+                         f"{b['smooth_degree']} | {num(b['kink_share']):.2f} | {num(b['kink_breakpoint']):.2f} ± "
+                         f"{num(b['kink_breakpoint_sd']):.2f} |")
     return "\n".join(L) + "\n"
 
 

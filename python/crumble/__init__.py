@@ -23,10 +23,10 @@ import numpy as np
 from . import _crumble
 from ._crumble import ConfigError, __version__  # noqa: F401
 from ._crumble import (box_count as _box_count, coordination_numbers, fit_breakpoint,  # noqa: F401
-                       fit_line, free_area_fraction, parameter_table)
+                       fit_line, free_area_fraction, kink_or_smooth, parameter_table)
 
 __all__ = ["ConfigError", "Params", "load", "from_dict", "Experiment", "box_count", "find_cracks",
-           "find_fragments", "free_area_fraction", "coordination_numbers", "fit_breakpoint", "fit_line",
+           "find_fragments", "free_area_fraction", "coordination_numbers", "fit_breakpoint", "kink_or_smooth", "fit_line",
            "parameter_table", "fracture_analysis", "read_run"]
 
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
+#include "analysis/prefracture_damage.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "neighbor/contact_list.hpp"
@@ -80,6 +81,25 @@ int analyze_command(const std::string& dir, const std::vector<std::string>& sets
       x.set_initial_contacts(std::move(reference));
       log.info("initial contacts for the crack analysis: those of {} (analysis.crack_reference = \"{}\")",
                reference_checkpoint, ps.text("analysis.crack_reference"));
+    }
+    // Runs from before format 6 (or a --from run): the damage before the fracture from
+    // the compression's and the relaxation's end checkpoints.
+    if (x.state().prefracture_lost < 0 && fs::exists(fs::path(dir) / "checkpoint_end_compress.bin") &&
+        fs::exists(fs::path(dir) / "checkpoint_end_relax.bin")) {
+      Log quiet;
+      quiet.quiet = true;
+      auto formed = Experiment::load(ps, dir, "checkpoint_end_compress.bin", quiet).engine().touching_pairs();
+      auto relax = Experiment::load(ps, dir, "checkpoint_end_relax.bin", quiet);
+      const Engine& r = relax.engine();
+      const PrefractureDamage d = prefracture_damage(r.p, formed, r.touching_pairs());
+      x.set_prefracture_damage(d);
+      write_prefracture_map((fs::path(dir) / "crack_map_relax.png").string(), r.p, r.box, d,
+                            static_cast<int>(ps.integer("analysis.map_width")),
+                            fmt::format("before the fracture: chi = {:g}%, Delta = {:g}%, black: lost a contact",
+                                        ps.real("contact.chi"), ps.real("sample.delta")));
+      log.info("before the fracture (checkpoint_end_compress.bin to checkpoint_end_relax.bin): {} of {} contacts gone, "
+               "{:.2f}% of the free powders lost one",
+               d.lost_contacts, d.formed_contacts, 100.0 * d.damaged_fraction());
     }
     x.reanalyze();
     log.info("updated {}/summary.json and crack_map.png", dir);

@@ -94,6 +94,9 @@ std::vector<ParamSpec> make_table() {
       choice("analysis.crack_reference", "\"fracture\"", {"fracture", "relax"},
              "the initial contacts a crack powder loses: the network at the start of the fracture stage "
              "(MODEL.md), or at the start of the relaxation (the one the compression formed)"),
+      real("analysis.prefracture_warn", "-", "0.03", 0.0, 1.0,
+           "warn when more than this share of the free powders lost a contact of the formed network before the "
+           "fracture (the sample must be whole then; docs/fidelity.md)"),
       integer("analysis.map_width", "px", "1600", 100, 20000, "crack map PNG width"),
       real("analysis.box_min_size", "diameters", "1.0", 0.0, 100.0,
            "smallest box of the D_f count, in mean powder diameters", true),
@@ -126,6 +129,15 @@ std::vector<ParamSpec> make_table() {
        "safety limit on the stage's time; auto: 2 H0 / (wall_vmax or affine_speed)", true},
       integer("stage.compress.check_every", "steps", "1000", 1, 1e9, "rest criteria checked every N steps (the motion window)"),
       flag("stage.compress.adhesion", "false", "adhesion on during this stage (off by default: docs/fidelity.md)"),
+      choice("stage.compress.settle", "\"none\"", {"none", "mode", "isotropic"},
+             "after rest without adhesion: adhesion on (contact.chi) and the packing brought to rest again under P_e, "
+             "in the compression's own mode, or with the height and the periodic width both free (isotropic); none: adhesion comes "
+             "with the next stage (docs/fidelity.md, the sample whole before the fracture)"),
+      real("stage.compress.settle_ramp", "s", "0.0", 0.0, 1e3,
+           "settle: chi raised from 0 to contact.chi over this much time (0: at once)"),
+      real("stage.compress.settle_gain", "-", "0.05", 0.0, 1.0,
+           "settle, affine and isotropic remaps: their rate per pressure error, a fraction of the compression's (the "
+           "adhesive contacts at overlap d0 are stiffer; at 1 the loop rings)", true),
       // stage 3: relaxation by oscillating shear under P_0 (Fig. 2 (2))
       real("stage.relax.velocity", "m/s", "0.16", 0.0, 1e3, "V_e, gray speed (Table 2)", true),
       real("stage.relax.pressure", "N/m", "100.0", 0.0, 1e6, "P_0 on gray (Table 2)"),

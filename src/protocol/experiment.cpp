@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "analysis/prefracture_damage.hpp"
 #include "analysis/run_analysis.hpp"
 #include "contact/pair_block.hpp"
 #include "io/binary_stream.hpp"
@@ -84,6 +85,10 @@ void put_state(BinaryWriter& w, const ExperimentState& s) {
   w.put(s.fractured_strain);
   w.put(s.saturated_strain);
   w.put(s.rebuilds_before);
+  w.put_vec(s.formed);
+  w.put(s.prefracture_formed);
+  w.put(s.prefracture_lost);
+  w.put(s.prefracture_damaged);
   w.put<std::uint64_t>(s.done.size());
   for (const auto& r : s.done) {
     w.put_str(r.type);
@@ -118,6 +123,12 @@ void get_state(BinaryReader& r, ExperimentState& s, std::uint32_t version) {
     s.rebuilds_before = r.get<std::int64_t>();
   } else {
     s.rebuilds_before = -1;  // unknown: the resumed stage records no rebuild count
+  }
+  if (version >= 6) {
+    r.get_vec(s.formed);
+    s.prefracture_formed = r.get<std::int64_t>();
+    s.prefracture_lost = r.get<std::int64_t>();
+    s.prefracture_damaged = r.get<double>();
   }
   const auto n = r.get<std::uint64_t>();
   if (n > 1024) throw std::runtime_error(fmt::format("inconsistent content: {} stage records", n));
@@ -250,6 +261,34 @@ void Experiment::begin_stage(const StageConfig& sc) {
   stage_ = make_stage(sc.type);
   auto x = context();
   stage_->begin(x, sc);
+  if (stage_->analyze_at_end() && !st_.formed.empty()) record_prefracture_damage();
+}
+
+void Experiment::record_prefracture_damage() {
+  const PrefractureDamage d = prefracture_damage(e_.p, st_.formed, e_.touching_pairs());
+  st_.prefracture_formed = static_cast<std::int64_t>(d.formed_contacts);
+  st_.prefracture_lost = static_cast<std::int64_t>(d.lost_contacts);
+  st_.prefracture_damaged = d.damaged_fraction();
+  const double warn = ps_.real("analysis.prefracture_warn");
+  log_.info("{}before the fracture: {} of the {} contacts the compression formed are gone; {} of {} free powders "
+            "({:.2f}%) lost one{} (crack_map_relax.png)",
+            d.damaged_fraction() > warn ? "WARNING: the sample is damaged " : "", d.lost_contacts, d.formed_contacts,
+            d.damaged_free, d.free_powders, 100.0 * d.damaged_fraction(),
+            d.damaged_fraction() > warn
+                ? fmt::format(", above analysis.prefracture_warn = {:g}: the fracture starts from a broken sample "
+                              "(docs/fidelity.md, the sample whole before the fracture)",
+                              warn)
+                : "");
+  write_prefracture_map((fs::path(out_) / "crack_map_relax.png").string(), e_.p, e_.box, d,
+                        static_cast<int>(ps_.integer("analysis.map_width")),
+                        fmt::format("before the fracture: chi = {:g}%, Delta = {:g}%, black: lost a contact",
+                                    ps_.real("contact.chi"), ps_.real("sample.delta")));
+}
+
+void Experiment::set_prefracture_damage(const PrefractureDamage& d) {
+  st_.prefracture_formed = static_cast<std::int64_t>(d.formed_contacts);
+  st_.prefracture_lost = static_cast<std::int64_t>(d.lost_contacts);
+  st_.prefracture_damaged = d.damaged_fraction();
 }
 
 std::int64_t Experiment::broken_now(std::vector<std::uint32_t>* per_slot) const {
@@ -420,6 +459,9 @@ void Experiment::write_summary(double wall_total) {
       .num("peak_shear_strain", st_.peak_strain >= 0 ? st_.peak_strain : NAN)
       .num("fractured_at_strain", st_.fractured_strain >= 0 ? st_.fractured_strain : NAN)
       .num("saturated_at_strain", st_.saturated_strain >= 0 ? st_.saturated_strain : NAN)
+      .raw("prefracture_formed_contacts", st_.prefracture_formed >= 0 ? std::to_string(st_.prefracture_formed) : "null")
+      .raw("prefracture_lost_contacts", st_.prefracture_lost >= 0 ? std::to_string(st_.prefracture_lost) : "null")
+      .num("prefracture_damaged_fraction", st_.prefracture_damaged >= 0 ? st_.prefracture_damaged : NAN)
       .raw("parameters", params.text());
   for (const auto& [k, v] : analysis_items_) j.raw(k, v);
   const std::string text = j.text(2) + "\n";

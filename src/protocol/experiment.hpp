@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/parameters.hpp"
+#include "analysis/prefracture_damage.hpp"
 #include "analysis/run_analysis.hpp"
 #include "integrate/engine.hpp"
 #include "io/log.hpp"
@@ -34,6 +35,9 @@ class Experiment {
   // Replaces the crack analysis's initial contact network (id pairs, sorted), e.g. with
   // the one at the start of another stage (`crumble analyze --set analysis.crack_reference=...`).
   void set_initial_contacts(std::vector<IdPair> initial) { st_.initial = std::move(initial); }
+  // Sets the damage before the fracture (summary.json's prefracture_*), e.g. computed by
+  // `crumble analyze` from the compression's and the relaxation's end checkpoints.
+  void set_prefracture_damage(const PrefractureDamage& d);
   // Runs the remaining stages, or at most max_steps steps of them (>= 0), after which a
   // later call goes on exactly where this one stopped. Returns 0, or 1 after a blow-up
   // (message logged), or 128 + signal after a stop request (core/stop_request.hpp): the
@@ -53,6 +57,9 @@ class Experiment {
   Experiment(const ParamSet& ps, std::string out_dir, Log& log, bool);
   void begin_stage(const StageConfig& sc);
   void end_stage(const StageConfig& sc, const std::string& reason);
+  // At the fracture's start: the formed network's contacts gone since (log, summary,
+  // crack_map_relax.png).
+  void record_prefracture_damage();
   ContactParams stage_contact(const StageConfig& sc) const;
   StageContext context() { return StageContext{e_, st_, ps_, log_}; }
   std::int64_t broken_now(std::vector<std::uint32_t>* per_slot) const;

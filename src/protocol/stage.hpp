@@ -47,6 +47,12 @@ struct ExperimentState {
   double fractured_strain = -1.0;  // fracture: strain at which the drop criterion first held, -1 if never
   std::int64_t rebuilds_before = 0;  // the engine's rebuild count when the current stage began (-1: unknown)
   double saturated_strain = -1.0;  // fracture: strain at which the crack powders first saturated, -1 if never
+  // The network the compression formed (id pairs): taken when adhesion first acts on the
+  // packing (the settle's start) or when the layers are picked; the damage before the
+  // fracture is what of it is gone when the fracture begins (analysis/prefracture_damage).
+  std::vector<IdPair> formed;
+  std::int64_t prefracture_formed = -1, prefracture_lost = -1;  // -1 until the fracture begins
+  double prefracture_damaged = -1.0;  // share of the free powders that lost a contact, -1 until known
   std::vector<StageRecord> done;
 };
 

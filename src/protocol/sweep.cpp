@@ -22,6 +22,7 @@
 #include <toml++/toml.h>
 
 #include "analysis/breakpoint.hpp"
+#include "analysis/kink_or_smooth.hpp"
 #include "core/parameters.hpp"
 #include "core/stop_request.hpp"
 
@@ -229,6 +230,7 @@ std::vector<std::string> write_sweep_tables(const SweepPlan& plan) {
                                          "fragments",          "fragments_min_cluster", "largest_fragment_fraction",
                                          "second_fragment_fraction", "peak_shear_strain", "fractured_at_strain",
                                          "saturated_at_strain", "crack_bottom_fraction", "crack_top_fraction",
+                                         "prefracture_lost_contacts", "prefracture_damaged_fraction",
                                          "wall_seconds"};
   std::ofstream csv(fs::path(plan.out) / "sweep.csv");
   csv << "chi,delta,seed,run_dir,status";
@@ -238,7 +240,8 @@ std::vector<std::string> write_sweep_tables(const SweepPlan& plan) {
   const std::vector<std::string> stat_keys = {"fractal_dimension", "free_area_fraction", "six_contact_fraction",
                                               "mean_coordination", "crack_powders",       "crack_clusters",
                                               "fragments_min_cluster", "largest_fragment_fraction",
-                                              "crack_bottom_fraction", "crack_top_fraction"};
+                                              "crack_bottom_fraction", "crack_top_fraction",
+                                              "prefracture_damaged_fraction"};
   std::map<std::pair<double, double>, std::map<std::string, std::vector<double>>> vals;
   std::vector<std::string> failed;
   for (const auto& pt : plan.points) {
@@ -278,33 +281,49 @@ std::vector<std::string> write_sweep_tables(const SweepPlan& plan) {
     sm << "\n";
   }
 
-  // Delta_g per chi: the two-segment fit of the seed-mean S_f against Delta, and its
-  // spread by a bootstrap over seeds (each Delta's seeds resampled with replacement).
-  std::map<double, std::map<double, std::vector<double>>> sf;  // chi -> delta -> S_f per seed
-  for (const auto& [key, v] : vals)
-    if (const auto it = v.find("free_area_fraction"); it != v.end() && !it->second.empty())
-      sf[key.first][key.second] = it->second;
+  // Delta_g per chi and measure: the two-segment fit of the seed means against Delta and
+  // its spread by a bootstrap over seeds (each Delta's seeds resampled with replacement);
+  // then sudden or gradual (analysis/kink_or_smooth.hpp) on every seed's value. S_f's
+  // rows come first (the paper's Delta_g, Fig. 5).
+  const std::vector<std::string> shape_keys = {"free_area_fraction", "fractal_dimension", "six_contact_fraction",
+                                               "mean_coordination", "crack_powders", "fragments_min_cluster",
+                                               "largest_fragment_fraction"};
   std::ofstream bp(fs::path(plan.out) / "breakpoints.csv");
   bp << "chi,delta_g,slope_left,slope_right,rms,points,y_break,delta_g_boot_mean,delta_g_boot_sd,delta_g_p16,"
-        "delta_g_p84,boot_samples\n";
-  for (const auto& [chi, byd] : sf) {
-    std::vector<double> x, y;
-    for (const auto& [d, v] : byd) {
-      x.push_back(d);
-      y.push_back(mean_sd(v).mean);
+        "delta_g_p84,boot_samples,measure,delta_aicc,smooth_degree,kink_share,kink_breakpoint,kink_breakpoint_sd\n";
+  for (const auto& measure : shape_keys) {
+    std::map<double, std::map<double, std::vector<double>>> by;  // chi -> delta -> value per seed
+    for (const auto& [key, v] : vals)
+      if (const auto it = v.find(measure); it != v.end() && !it->second.empty()) by[key.first][key.second] = it->second;
+    for (const auto& [chi, byd] : by) {
+      std::vector<double> x, y, xa, ya;
+      for (const auto& [d, v] : byd) {
+        x.push_back(d);
+        y.push_back(mean_sd(v).mean);
+        for (const double a : v) xa.push_back(d), ya.push_back(a);
+      }
+      if (x.size() < 4) {
+        bp << fmt::format("{},,,,,{},,,,,,,{},,,,,\n", chi, x.size(), measure);
+        continue;
+      }
+      const auto f = fit_breakpoint(x, y);
+      const auto boot = bootstrap_breakpoint(byd, 1000, 12345);
+      const MeanSd b = mean_sd(boot);
+      std::vector<double> sorted = boot;
+      std::sort(sorted.begin(), sorted.end());
+      auto pct = [&](double q) { return sorted[static_cast<std::size_t>(q * static_cast<double>(sorted.size() - 1))]; };
+      bp << fmt::format("{},{},{},{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{},{},", chi, f.breakpoint, f.slope_left,
+                        f.slope_right, f.rms, x.size(), f.y_break, b.mean, b.sd, pct(0.16), pct(0.84), boot.size(),
+                        measure);
+      if (xa.size() >= 9) {
+        const KinkOrSmooth k = kink_or_smooth(xa, ya);
+        const KinkBootstrap kb = bootstrap_kink(byd, 200, 12345);
+        bp << fmt::format("{:.6g},{},{:.6g},{:.6g},{:.6g}\n", k.delta_aicc, k.smooth_degree, kb.kink_share,
+                          k.kink.breakpoint, kb.breakpoint_sd);
+      } else {
+        bp << ",,,,\n";
+      }
     }
-    if (x.size() < 4) {
-      bp << fmt::format("{},,,,,{},,,,,,\n", chi, x.size());
-      continue;
-    }
-    const auto f = fit_breakpoint(x, y);
-    const auto boot = bootstrap_breakpoint(byd, 1000, 12345);
-    const MeanSd b = mean_sd(boot);
-    std::vector<double> sorted = boot;
-    std::sort(sorted.begin(), sorted.end());
-    auto pct = [&](double q) { return sorted[static_cast<std::size_t>(q * static_cast<double>(sorted.size() - 1))]; };
-    bp << fmt::format("{},{},{},{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{}\n", chi, f.breakpoint, f.slope_left,
-                      f.slope_right, f.rms, x.size(), f.y_break, b.mean, b.sd, pct(0.16), pct(0.84), boot.size());
   }
   return failed;
 }

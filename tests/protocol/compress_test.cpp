@@ -14,6 +14,7 @@
 #include "io/config.hpp"
 #include "io/log.hpp"
 #include "protocol/experiment.hpp"
+#include "protocol/validate.hpp"
 #include "support/shell.hpp"
 
 namespace fs = std::filesystem;
@@ -229,4 +230,104 @@ TEST(Compress, ContinuesExactlyFromAMidStageCheckpoint) {
     EXPECT_EQ(a.vy, b.vy) << mode;
     EXPECT_EQ(full.x->engine().box.xhi, x.engine().box.xhi) << mode;
   }
+}
+
+TEST(Compress, SettleShrinksTheCrystalToOverlapD0UnderPe) {
+  // Equal discs (chi = 5) compressed into a crystal without adhesion, then settled with
+  // it: a contact of the paper's law at rest on its departure branch has
+  // f_out = f_el(d) - f_el(d0) = F, and F << f_el(d0) at P_e, so d = d0 = chi/100 (a_i + a_j)
+  // whatever the load (the unloading rule; the velocity rule's chatter rests lower): the
+  // isotropic settle shrinks the width (by at most 1 - chi/100, a
+  // perfect crystal's), the piston settle, whose width is fixed, cannot.
+  const std::vector<std::string> hex = {"sample.lattice=\"hex\"", "sample.delta=0.0", "contact.chi=5.0",
+                                        "contact.branch=\"unloading\"", "stage.compress.adhesion=false",
+                                        "stage.compress.mode=\"isotropic\""};
+  auto with = [&](const char* settle) {
+    auto s = hex;
+    s.push_back(std::string("stage.compress.settle=\"") + settle + "\"");
+    return s;
+  };
+  InProcess none("settle_none", with("none"));
+  ASSERT_EQ(none.x->run(), 0);
+  EXPECT_EQ(none.x->engine().cp.chi, 0.0);  // adhesion comes with a later stage
+  InProcess iso("settle_iso", with("isotropic"));
+  ASSERT_EQ(iso.x->run(), 0);
+  const auto log = slurp(iso.dir / "log.txt");
+  EXPECT_NE(log.find("without adhesion"), std::string::npos) << log;
+  EXPECT_NE(log.find("stage compress ended: at rest"), std::string::npos) << log;
+  const auto& e = iso.x->engine();
+  EXPECT_EQ(e.cp.chi, 5.0);
+  const double shrink = e.box.lx() / none.x->engine().box.lx();
+  EXPECT_LT(shrink, 0.99);  // 0.981 measured (16 x 16, seed 5)
+  EXPECT_GT(shrink, 0.95 - 0.002);
+  // The formed network is the adhesion-free rest's.
+  EXPECT_GT(iso.x->state().formed.size(), 600u);
+  // Overlaps at d0 = 0.05 x 2 a0.
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const auto& [a, b] : e.touching_pairs()) {
+    std::size_t i = 0, j = 0;
+    for (std::size_t k = 0; k < e.p.size(); ++k) {
+      if (e.p.id[k] == a) i = k;
+      if (e.p.id[k] == b) j = k;
+    }
+    double dx = e.p.x[j] - e.p.x[i];
+    dx += e.box.image_shift_x(dx);
+    sum += e.p.radius[i] + e.p.radius[j] - std::hypot(dx, e.p.y[j] - e.p.y[i]);
+    ++n;
+  }
+  ASSERT_GT(n, 600u);
+  EXPECT_NEAR(sum / static_cast<double>(n) / 1.0e-5, 1.0, 0.02);  // 1.0025 measured
+  // settle = "mode" keeps the compression's mode: a piston's width stays the grid's.
+  auto pv = with("mode");
+  pv.push_back("stage.compress.mode=\"piston\"");
+  InProcess pis("settle_piston", pv);
+  const double L0 = pis.x->engine().box.lx();
+  ASSERT_EQ(pis.x->run(), 0);
+  EXPECT_EQ(pis.x->engine().box.lx(), L0);
+  EXPECT_EQ(pis.x->engine().cp.chi, 5.0);
+  EXPECT_NE(slurp(pis.dir / "log.txt").find("without adhesion"), std::string::npos);
+}
+
+TEST(Compress, SettleNeedsAnAdhesionFreeCompression) {
+  ParamSet ps = parse_config(compress_case, "case.toml", ".");
+  apply_override(ps, "stage.compress.settle=\"isotropic\"");
+  EXPECT_THROW(validate_case(ps), ConfigError);
+}
+
+TEST(Compress, SettleContinuesExactlyFromACheckpointInsideIt) {
+  // The settle with a ramp: cut after the adhesion came on, resumed, the same end bit for bit.
+  const std::vector<std::string> s = {"stage.compress.adhesion=false", "stage.compress.settle=\"isotropic\"",
+                                      "stage.compress.settle_ramp=2e-3"};
+  InProcess full("settle_full", s);
+  ASSERT_EQ(full.x->run(), 0);
+  fs::path dir;
+  std::int64_t cut_at = 0;
+  {
+    InProcess probe("settle_probe", s);
+    // Run to just after the settle began: the stage's first rest.
+    while (probe.x->state().formed.empty()) ASSERT_EQ(probe.x->run(500), 0);
+    cut_at = probe.x->engine().step_count;
+  }
+  ASSERT_LT(cut_at, full.x->engine().step_count);
+  {
+    auto t = s;
+    t.push_back("output.checkpoint_every=500");
+    InProcess cut("settle_cut", t);
+    ASSERT_EQ(cut.x->run(cut_at + 1500), 0);
+    ASSERT_FALSE(cut.x->finished());
+    dir = cut.dir;
+  }
+  ParamSet ps = parse_config(compress_case, "case.toml", ".");
+  for (const auto& o : s) apply_override(ps, o);
+  apply_override(ps, "output.checkpoint_every=500");
+  Log rlog((dir / "log2.txt").string(), true);
+  Experiment x = Experiment::resume(ps, dir.string(), rlog);
+  EXPECT_FALSE(x.state().formed.empty());
+  ASSERT_EQ(x.run(), 0);
+  ASSERT_EQ(full.x->engine().step_count, x.engine().step_count);
+  EXPECT_EQ(full.x->engine().p.x, x.engine().p.x);
+  EXPECT_EQ(full.x->engine().p.y, x.engine().p.y);
+  EXPECT_EQ(full.x->engine().box.xhi, x.engine().box.xhi);
+  EXPECT_EQ(full.x->state().formed, x.state().formed);
 }

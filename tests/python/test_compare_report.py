@@ -20,6 +20,7 @@ def make_set(root, df3):
                 j = {"fractal_dimension": df, "free_area_fraction": 0.1, "six_contact_fraction": 0.5,
                      "crack_powders": 100 * chi + seed, "fragments_min_cluster": 1,
                      "crack_bottom_fraction": 0.1 * seed if delta == 3 else 0.5, "crack_top_fraction": 0.0,
+                     "prefracture_damaged_fraction": 0.01 * chi * seed,
                      "stages": [{"type": "compress", "steps": 1000 * seed, "sim_time": 0.001 * seed},
                                 {"type": "fracture", "steps": 500, "sim_time": 0.002}]}
                 with open(os.path.join(d, "summary.json"), "w") as f:
@@ -44,6 +45,8 @@ def test_two_sets_side_by_side(tmp_path):
     assert "9" not in row["one"][3]  # Delta 2 never read
     # where the cracks are: Delta 3 pools 0.1 and 0.2 over chi 1 and 5 (mean 0.15)
     assert "| one | 0.5 ± 0 / 0 ± 0 | 0.5 ± 0 / 0 ± 0 | 0.15 ± 0.058 / 0 ± 0 |" in out
+    # damaged before the fracture: chi 5 gives 5 % and 10 % for seeds 1 and 2
+    assert "| 5 | 3 | 7.5 ± 3.5 | 7.5 ± 3.5 |" in out
     # stage costs over the 12 runs read (seeds 1 and 2 alternate): compress 1500 +- 522 steps
     cost = [l for l in out.splitlines() if l.startswith("| set | compress")]
     assert cost == ["| set | compress: steps / simulated s | fracture: steps / simulated s |"]

@@ -216,6 +216,16 @@ def test_cracks_fragments_and_breakpoint_on_hand_made_data():
     assert f["slope_left"] == pytest.approx(0.5) and f["slope_right"] == pytest.approx(3.0)
     assert f["sse"] == pytest.approx(0.0, abs=1e-20)
     assert crumble.fit_line([0, 1, 2], [1, 3, 5])["slope"] == pytest.approx(2.0)
+    # sudden or gradual: three seeds per x of that kink with a small fixed noise
+    xr = np.repeat(xs, 3)
+    yr = np.where(xr <= 2, 1 + 0.5 * xr, 2 + 3 * (xr - 2)) + 0.01 * np.sin(7.3 * np.arange(xr.size))
+    k = crumble.kink_or_smooth(xr, yr, bootstrap=100)
+    assert k["breakpoint"] == pytest.approx(2.0, abs=0.05) and k["delta_aicc"] > 10
+    assert k["kink_share"] > 0.95 and k["n"] == 24
+    q = crumble.kink_or_smooth(xr, 1 + 0.1 * xr ** 2 + 0.01 * np.sin(7.3 * np.arange(xr.size)))
+    assert q["delta_aicc"] < 0 and q["smooth_degree"] == 2 and "kink_share" not in q
+    with pytest.raises(ValueError, match="9 points"):
+        crumble.kink_or_smooth(xs, ys)
 
 
 def test_resume_after_a_stage_and_refusing_a_used_directory(tmp_path, tiny_run):

@@ -30,6 +30,16 @@ def write_sweep(d):
         f.write("1,0.98,0.0001,0.009,0.001,10,0.1,1.05,0.2,0.8,1.3,1000\n2,,,,,3,,,,,,\n")
 
 
+def write_shape_breakpoints(d):
+    """breakpoints.csv with the measure columns: S_f's row and D_f's (sudden or gradual)."""
+    with open(os.path.join(d, "breakpoints.csv"), "w") as f:
+        f.write("chi,delta_g,slope_left,slope_right,rms,points,y_break,delta_g_boot_mean,delta_g_boot_sd,"
+                "delta_g_p16,delta_g_p84,boot_samples,measure,delta_aicc,smooth_degree,kink_share,kink_breakpoint,"
+                "kink_breakpoint_sd\n")
+        f.write("1,0.98,0.0001,0.009,0.001,10,0.1,1.05,0.2,0.8,1.3,1000,free_area_fraction,-1.5,2,0.3,0.9,0.4\n")
+        f.write("1,1.1,0.01,0.3,0.05,10,1.2,1.1,0.1,1,1.25,1000,fractal_dimension,6.25,3,0.91,1.05,0.12\n")
+
+
 def test_means_sds_end_and_breakpoints(tmp_path):
     write_sweep(tmp_path)
     out = subprocess.run([sys.executable, SCRIPT, str(tmp_path)], capture_output=True, text=True, check=True).stdout
@@ -46,6 +56,17 @@ def test_means_sds_end_and_breakpoints(tmp_path):
     assert "| 1 | 1.80 |" in row3 and row3.endswith("| 0.200 |")  # one seed: no sd
     assert "| 1 | 0.98 | 1.05 ± 0.20 | 0.80-1.30 | 0.0001 / 0.0090 |" in out
     assert "| 2 | - (too few Delta values) |" in out
+
+
+def test_sudden_or_gradual_rows(tmp_path):
+    write_sweep(tmp_path)
+    write_shape_breakpoints(tmp_path)
+    out = subprocess.run([sys.executable, SCRIPT, str(tmp_path)], capture_output=True, text=True, check=True).stdout
+    # the Delta_g table keeps S_f's row only; the shape table has both measures
+    assert out.count("| 1 | 0.98 | 1.05 ± 0.20 |") == 1
+    assert "| 1 | 1.10 |" not in out
+    assert "| fractal_dimension | 1 | 6.2 | 3 | 0.91 | 1.05 ± 0.12 |" in out
+    assert "| free_area_fraction | 1 | -1.5 | 2 | 0.30 | 0.90 ± 0.40 |" in out
 
 
 def test_no_finished_run_is_an_error(tmp_path):

@@ -34,7 +34,7 @@ void AffineMode::before_step(StageContext& x, const StageConfig& sc) {
   const double Pe = hi.pressure, P = hi.contact_force / e.box.lx();
   const double H = hi.y - ylo;
   const bool touch = e.touching != 0;
-  rate_ = (touch ? sc.real("affine_speed") / H : sc.real("rate_max")) * std::clamp(1.0 - P / Pe, -1.0, 1.0);
+  rate_ = (touch ? sc.real("affine_speed") / H : sc.real("rate_max")) * std::clamp(gain_ * (1.0 - P / Pe), -1.0, 1.0);
   const double s = 1.0 - rate_ * e.set.dt;
   remap_sides(x, sc, touch);
   auto& p = e.p;

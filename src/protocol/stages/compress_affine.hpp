@@ -14,6 +14,7 @@ class AffineMode : public CompressMode {
   bool moves_powders() const override { return true; }  // the remap
   void save(BinaryWriter& w) const override;
   void load(BinaryReader& r, std::uint32_t version) override;
+  void set_gain(double g) override { gain_ = g; }
 
  protected:
   // Isotropic: the horizontal remap, before the vertical one (touch: powders in contact).
@@ -24,6 +25,7 @@ class AffineMode : public CompressMode {
   double rate_x_ = 0.0;  // isotropic: horizontal compression rate [1/s]
   double pxx_ = -1.0;    // isotropic: last P_xx / P_e (contact virial; < 0: none yet)
   double pxx_sum_ = 0.0; // isotropic: this rest window's sum of P_xx / P_e over its steps
+  double gain_ = 1.0;    // the rates' factor on the pressure error (the settle's is lower)
 };
 
 }  // namespace crumble

@@ -48,7 +48,7 @@ class IsotropicMode : public AffineMode {
     const double L = e.box.lx(), xlo = e.box.xlo;
     pxx_ = pxx_over_pe(x);
     pxx_sum_ += pxx_;  // the rest window's mean, over every step (window_load)
-    rate_x_ = (touch ? sc.real("affine_speed") / L : sc.real("rate_max")) * std::clamp(1.0 - pxx_, -1.0, 1.0);
+    rate_x_ = (touch ? sc.real("affine_speed") / L : sc.real("rate_max")) * std::clamp(gain_ * (1.0 - pxx_), -1.0, 1.0);
     const double sxr = 1.0 - rate_x_ * e.set.dt;
     const std::size_t n = p.size();
 #pragma omp parallel for schedule(static) if (n > parallel_min)

@@ -37,6 +37,8 @@ class CompressMode {
   virtual std::string rest_note(double /*load*/) const { return {}; }
   virtual std::string end_note(const StageContext&) const { return {}; }
   virtual std::string progress_note() const { return {}; }
+  // The remap modes: their rate per pressure error, times g (stage.compress.settle_gain).
+  virtual void set_gain(double /*g*/) {}
   // Checkpoint: the state after the mode's id (format 5: four doubles for every mode so
   // far; format 4 had the affine rate only).
   virtual void save(BinaryWriter& w) const = 0;

@@ -3,13 +3,17 @@
 // piston, affine, isotropic); this file sets up the walls, the time limit and the rest
 // criterion. At rest: either the packing and the wall stop moving over a check window
 // (sees rest through the time-step chatter of the velocity branch rule), or the kinetic
-// energy per powder and the wall speed fall below thresholds.
+// energy per powder and the wall speed fall below thresholds. With stage.compress.settle,
+// the first rest (no adhesion) switches adhesion on under P_e and waits for rest again:
+// the contacts below d0 pull their powders together (section 2), and the packing shrinks
+// under the load instead of cracking in the next stage.
 #include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "io/binary_stream.hpp"
+#include "protocol/setup.hpp"
 #include "protocol/stages/stages.hpp"
 
 namespace crumble {
@@ -27,7 +31,43 @@ void CompressStage::begin(StageContext& x, const StageConfig& sc) {
   hi.pressure = sc.real("pressure");
   hi.vmax = sc.real("wall_vmax");
   mode_->begin(x, sc, hi);
-  const auto& p = e.p;
+  const std::string settle = sc.text("settle");
+  settle_ = settle == "mode" ? Settle::Mode : settle == "isotropic" ? Settle::Isotropic : Settle::None;
+  settling_ = false;
+  settle_step_ = 0;
+  settle_f_ = -1.0;
+  restart_window(x);
+  const double H0 = hi.y - e.walls.front().y;
+  x.st.stage_total = time_limit_steps(x, sc);
+  const double tmax = static_cast<double>(x.st.stage_total) * e.set.dt;
+  const std::string rest =
+      sc.text("rest_criterion") == "motion"
+          ? fmt::format("positions averaged over windows of {:g} s move slower than {:g} m/s (all but {:g} of "
+                        "the powders) and the wall slower than {:g} m/s, its mean force within {:g} of P_e",
+                        sc.real("rest_window"), sc.real("rest_speed"), sc.real("rest_movers"),
+                        sc.real("rest_wall_speed"), sc.real("rest_pressure_tol"))
+          : fmt::format("KE/powder < {:g} J and wall speed < {:g} m/s", sc.real("rest_ke"), sc.real("rest_wall_speed"));
+  x.log.info("stage compress ({}): P_e = {:g} N/m{}; at rest when {}{}; at most {:.4g} s{}", sc.text("mode"),
+             hi.pressure, mode_->describe(x, sc, hi, H0), rest, mode_->rest_words(sc), tmax,
+             settle_ == Settle::None
+                 ? std::string()
+                 : fmt::format("; then adhesion on (chi = {:g}%{}) and rest again, {}", x.ps.real("contact.chi"),
+                               sc.real("settle_ramp") > 0 ? fmt::format(", ramped over {:g} s", sc.real("settle_ramp"))
+                                                          : std::string(),
+                               settle_ == Settle::Mode ? "in the compression's mode" : "height and width free (isotropic)"));
+}
+
+// Auto time limit: a safety net no normal run reaches (the top crosses the whole height
+// twice at its speed limit), for each phase.
+std::int64_t CompressStage::time_limit_steps(const StageContext& x, const StageConfig& sc) const {
+  const auto& w = x.e.walls;
+  const double H = w.back().y - w.front().y;
+  const double tmax = sc.is_auto("max_time") ? 2.0 * H / mode_->top_speed(sc, w.back()) : sc.real("max_time");
+  return static_cast<std::int64_t>(std::llround(tmax / x.e.set.dt));
+}
+
+void CompressStage::restart_window(const StageContext& x) {
+  const auto& p = x.e.p;
   mx_.assign(p.size(), 0.0);
   my_.assign(p.size(), 0.0);
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -36,47 +76,81 @@ void CompressStage::begin(StageContext& x, const StageConfig& sc) {
   }
   sx_.assign(p.size(), 0.0);
   sy_.assign(p.size(), 0.0);
-  wall_mean_ = hi.y;
+  wall_mean_ = x.e.walls.back().y;
   wall_sum_ = force_sum_ = 0.0;
   samples_ = windows_ = 0;
-  const double H0 = hi.y - e.walls.front().y;
-  // Auto time limit: a safety net no normal run reaches (the top crosses the whole
-  // height twice at its speed limit).
-  const double tmax = sc.is_auto("max_time") ? 2.0 * H0 / mode_->top_speed(sc, hi) : sc.real("max_time");
-  x.st.stage_total = static_cast<std::int64_t>(std::llround(tmax / e.set.dt));
-  const std::string rest =
-      sc.text("rest_criterion") == "motion"
-          ? fmt::format("positions averaged over windows of {:g} s move slower than {:g} m/s (all but {:g} of "
-                        "the powders) and the wall slower than {:g} m/s, its mean force within {:g} of P_e",
-                        sc.real("rest_window"), sc.real("rest_speed"), sc.real("rest_movers"),
-                        sc.real("rest_wall_speed"), sc.real("rest_pressure_tol"))
-          : fmt::format("KE/powder < {:g} J and wall speed < {:g} m/s", sc.real("rest_ke"), sc.real("rest_wall_speed"));
-  x.log.info("stage compress ({}): P_e = {:g} N/m{}; at rest when {}{}; at most {:.4g} s", sc.text("mode"),
-             hi.pressure, mode_->describe(x, sc, hi, H0), rest, mode_->rest_words(sc), tmax);
 }
 
-void CompressStage::before_step(StageContext& x, const StageConfig& sc) { mode_->before_step(x, sc); }
+void CompressStage::set_settle_chi(StageContext& x, const StageConfig& sc) {
+  const double ramp = sc.real("settle_ramp");
+  const double t = static_cast<double>(x.st.stage_step - settle_step_) * x.e.set.dt;
+  const double f = ramp > 0 ? std::min(1.0, t / ramp) : 1.0;
+  if (f == settle_f_) return;
+  ContactParams c = contact_params(x.ps);
+  c.chi *= f;
+  if (!sc.flag("friction")) c.mu = 0.0;
+  x.e.set_contact(c);
+  settle_f_ = f;
+}
+
+void CompressStage::start_settle(StageContext& x, const StageConfig& sc, const std::string& why) {
+  auto& e = x.e;
+  settling_ = true;
+  settle_step_ = x.st.stage_step;
+  settle_f_ = -1.0;
+  x.st.formed = e.touching_pairs();  // the network adhesion now acts on
+  if (settle_ == Settle::Isotropic && mode_id_ != compress_mode_id("isotropic")) {
+    mode_id_ = compress_mode_id("isotropic");
+    mode_ = make_compress_mode(mode_id_);
+    mode_->begin(x, sc, e.walls.back());
+  }
+  settle_gain_ = sc.real("settle_gain");
+  mode_->set_gain(settle_gain_);
+  set_settle_chi(x, sc);
+  restart_window(x);
+  x.st.stage_total = x.st.stage_step + time_limit_steps(x, sc);
+  x.log.info("compress: {} without adhesion, {} contacts; adhesion on (chi = {:g}%{}), {}, until at rest again "
+             "(at most {:.4g} s more)",
+             why, x.st.formed.size(), x.ps.real("contact.chi"),
+             sc.real("settle_ramp") > 0 ? fmt::format(" over {:g} s", sc.real("settle_ramp")) : std::string(),
+             settle_ == Settle::Mode ? "in the compression's mode" : "height and width free (isotropic)",
+             static_cast<double>(x.st.stage_total - x.st.stage_step) * e.set.dt);
+}
+
+void CompressStage::before_step(StageContext& x, const StageConfig& sc) {
+  if (settling_ && settle_f_ < 1.0) set_settle_chi(x, sc);
+  mode_->before_step(x, sc);
+}
+
+bool CompressStage::at_rest(StageContext& x, const StageConfig& sc, std::string& reason) {
+  auto& e = x.e;
+  const FlatWall& hi = e.walls.back();
+  const double vw_now = std::fabs(hi.vy);
+  if (sc.text("rest_criterion") == "energy") {
+    const double ke = e.kinetic_energy() / static_cast<double>(e.p.size());
+    if (ke < sc.real("rest_ke") && vw_now < sc.real("rest_wall_speed")) {
+      reason = fmt::format("at rest: KE/powder {:.3g} J < {:g}, wall speed {:.3g} m/s < {:g}", ke, sc.real("rest_ke"),
+                           vw_now, sc.real("rest_wall_speed"));
+      return true;
+    }
+    return false;
+  }
+  return motion_sample(x, sc, reason);
+}
 
 bool CompressStage::done(StageContext& x, const StageConfig& sc, std::string& reason) {
   auto& e = x.e;
   const auto k = x.st.stage_step;
-  const FlatWall& hi = e.walls.back();
-  if (k > 0 && k % sc.integer("check_every") == 0) {
-    const double vw_now = std::fabs(hi.vy);
-    if (sc.text("rest_criterion") == "energy") {
-      const double ke = e.kinetic_energy() / static_cast<double>(e.p.size());
-      if (ke < sc.real("rest_ke") && vw_now < sc.real("rest_wall_speed")) {
-        reason = fmt::format("at rest: KE/powder {:.3g} J < {:g}, wall speed {:.3g} m/s < {:g}", ke,
-                             sc.real("rest_ke"), vw_now, sc.real("rest_wall_speed"));
-        return true;
-      }
-    } else if (motion_sample(x, sc, reason)) {
-      return true;
-    }
+  const bool ramping = settling_ && static_cast<double>(k - settle_step_) * e.set.dt < sc.real("settle_ramp");
+  if (k > 0 && k % sc.integer("check_every") == 0 && at_rest(x, sc, reason) && !ramping) {
+    if (settle_ == Settle::None || settling_) return true;
+    start_settle(x, sc, reason);
+    return false;
   }
   if (k >= x.st.stage_total) {
     reason = fmt::format("time limit {:.4g} s reached before rest", static_cast<double>(x.st.stage_total) * e.set.dt);
-    return true;
+    if (settle_ == Settle::None || settling_) return true;
+    start_settle(x, sc, reason);
   }
   return false;
 }
@@ -161,6 +235,10 @@ void CompressStage::save(BinaryWriter& w) const {
   w.put(windows_);
   w.put(movers_);
   w.put(wall_speed_);
+  w.put(static_cast<std::uint8_t>(settle_));
+  w.put(settling_);
+  w.put(settle_step_);
+  w.put(settle_gain_);
 }
 
 void CompressStage::load(BinaryReader& r, std::uint32_t version) {
@@ -176,6 +254,14 @@ void CompressStage::load(BinaryReader& r, std::uint32_t version) {
   windows_ = r.get<std::int64_t>();
   movers_ = r.get<double>();
   wall_speed_ = r.get<double>();
+  if (version >= 6) {
+    settle_ = r.get_enum(Settle::Isotropic);
+    settling_ = r.get_bool();
+    settle_step_ = r.get<std::int64_t>();
+    settle_gain_ = r.get<double>();
+    if (settling_) mode_->set_gain(settle_gain_);
+  }
+  settle_f_ = -1.0;  // the ramp sets chi again at the next step (the same value)
 }
 
 }  // namespace crumble

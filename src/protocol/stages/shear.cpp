@@ -13,7 +13,11 @@ double begin_shear(StageContext& x, const StageConfig& sc) {
   // The load on the top before: the gray's pressure, or the compression's top wall.
   const double before = x.st.layers ? x.e.rigid.pressure
                                     : (x.e.walls.empty() ? sc.real("pressure") : x.e.walls.back().pressure);
-  if (!x.st.layers) x.pick_layers();
+  if (!x.st.layers) {
+    // The formed network, unless the compression's settle took it when adhesion came on.
+    if (x.st.formed.empty()) x.st.formed = x.e.touching_pairs();
+    x.pick_layers();
+  }
   x.st.height = x.sample_height();
   x.st.x0 = x.e.rigid.x_disp;
   x.e.rigid.pressure = sc.real("pressure");

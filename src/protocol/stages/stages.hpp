@@ -25,13 +25,28 @@ class CompressStage : public Stage {
   void end(StageContext& x, const StageConfig& sc) override;
   std::string progress(const StageContext& x) const override;
   bool ends_before_total(const StageConfig&) const override { return true; }  // at rest, before the time limit
-  bool moves_powders() const override { return mode_ != nullptr && mode_->moves_powders(); }
+  bool moves_powders() const override {
+    return (mode_ != nullptr && mode_->moves_powders()) || settle_ == Settle::Isotropic;
+  }
   void save(BinaryWriter& w) const override;
   void load(BinaryReader& r, std::uint32_t version) override;
 
  private:
   bool motion_sample(StageContext& x, const StageConfig& sc, std::string& reason);
-  std::uint8_t mode_id_ = 0;            // position in registered_compress_modes()
+  bool at_rest(StageContext& x, const StageConfig& sc, std::string& reason);
+  // stage.compress.settle: at the first rest without adhesion, adhesion comes on and the
+  // rest criterion starts again (in the compression's mode, or in the isotropic one).
+  void start_settle(StageContext& x, const StageConfig& sc, const std::string& why);
+  void set_settle_chi(StageContext& x, const StageConfig& sc);
+  std::int64_t time_limit_steps(const StageContext& x, const StageConfig& sc) const;
+  void restart_window(const StageContext& x);
+  enum class Settle : std::uint8_t { None = 0, Mode = 1, Isotropic = 2 };
+  Settle settle_ = Settle::None;
+  bool settling_ = false;               // in the settle phase (adhesion on)
+  std::int64_t settle_step_ = 0;        // stage step at which it began
+  double settle_f_ = -1.0;              // chi's share set last (the ramp), -1: none yet
+  double settle_gain_ = 1.0;            // stage.compress.settle_gain, kept for a resumed settle
+  std::uint8_t mode_id_ = 0;            // position in registered_compress_modes() of the mode now
   std::unique_ptr<CompressMode> mode_;  // how the top (and the sides) move
   // Motion criterion: positions averaged over a window (sampled every check_every steps),
   // by powder id; a powder moves if its mean position moved by more than rest_speed x
