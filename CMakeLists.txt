@@ -23,6 +23,12 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)  # checkpoint checksums
+# voro++ (Debian voro++-dev, no pkg-config file): the radical tessellation of the packing
+# measures (analysis/tessellation.cpp). The shared library, so the Python module links it.
+find_path(VORO_INCLUDE_DIR voro++/voro++.hh REQUIRED)
+find_library(VORO_LIBRARY NAMES libvoro++.so voro++ REQUIRED)
+add_library(voro::voro UNKNOWN IMPORTED)
+set_target_properties(voro::voro PROPERTIES IMPORTED_LOCATION ${VORO_LIBRARY} INTERFACE_INCLUDE_DIRECTORIES ${VORO_INCLUDE_DIR})
 if(CRUMBLE_MPI)
   find_package(MPI COMPONENTS CXX)
 endif()
@@ -47,7 +53,8 @@ list(FILTER CRUMBLE_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
 add_library(crumble_lib STATIC ${CRUMBLE_SOURCES})
 target_include_directories(crumble_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_options(crumble_lib PUBLIC -Wall -Wextra ${CRUMBLE_FAST_FLAGS})
-target_link_libraries(crumble_lib PUBLIC OpenMP::OpenMP_CXX fmt::fmt tomlplusplus::tomlplusplus CLI11::CLI11 PkgConfig::CAIRO PkgConfig::XXHASH)
+target_link_libraries(crumble_lib PUBLIC OpenMP::OpenMP_CXX fmt::fmt tomlplusplus::tomlplusplus CLI11::CLI11 PkgConfig::CAIRO PkgConfig::XXHASH
+                      voro::voro)
 target_compile_definitions(crumble_lib PUBLIC CRUMBLE_VERSION="${PROJECT_VERSION}" CRUMBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(MPI_CXX_FOUND)
   target_link_libraries(crumble_lib PUBLIC MPI::MPI_CXX)

@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 
@@ -17,6 +18,7 @@
 #include "analysis/free_area.hpp"
 #include "analysis/layer_contacts.hpp"
 #include "analysis/line_fit.hpp"
+#include "analysis/packing_measures.hpp"
 #include "app/commands.hpp"
 #include "io/config.hpp"
 #include "protocol/experiment.hpp"
@@ -305,6 +307,35 @@ PYBIND11_MODULE(_crumble, m) {
       "coordination_numbers",
       [](std::size_t n, IdIn c) { return copy(coordination_numbers(n, pairs_of(c, "contacts"))); }, py::arg("n"),
       py::arg("contacts"));
+  m.def(
+      "measure_packing",
+      [](DoubleIn x, DoubleIn y, DoubleIn radius,
+         py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast> group, double xlo, double xhi,
+         std::optional<py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>> crack, double crystal_psi6,
+         double large_hole, double g6_range) {
+        const std::size_t n = static_cast<std::size_t>(x.size());
+        if (static_cast<std::size_t>(y.size()) != n || static_cast<std::size_t>(radius.size()) != n ||
+            static_cast<std::size_t>(group.size()) != n || (crack && static_cast<std::size_t>(crack->size()) != n))
+          throw py::value_error("measure_packing: x, y, radius, group (and crack) need one value per powder");
+        std::span<const std::uint8_t> c;
+        if (crack) c = {crack->data(), n};
+        const Packing pk{span_of(x), span_of(y), span_of(radius), {group.data(), n}, c, xlo, xhi};
+        PackingOptions o;
+        o.crystal_psi6 = crystal_psi6, o.large_hole = large_hole, o.g6_range = g6_range;
+        const PackingReport r = measure_packing(pk, o);
+        py::dict d, f;
+        for (const auto& [k, v] : r.scalars) d[k.c_str()] = std::isfinite(v) ? py::object(py::float_(v)) : py::none();
+        for (const auto& [k, v] : r.fields) f[k.c_str()] = copy(v);
+        d["fields"] = f;
+        return d;
+      },
+      py::arg("x"), py::arg("y"), py::arg("radius"), py::arg("group"), py::arg("xlo"), py::arg("xhi"),
+      py::arg("crack") = py::none(), py::arg("crystal_psi6") = 0.7, py::arg("large_hole") = 0.2,
+      py::arg("g6_range") = 20.0,
+      "The packing measures of summary.json (psi_6 order, local free area) on arrays, periodic in x over "
+      "[xlo, xhi), closed at the lowest and highest powder edge; crack: a flag per powder (the crack keys are "
+      "None without it); 'fields': the per-powder values (psi6, psi6_angle, local_free_area, cell_area, "
+      "tessellation_edge).");
   m.def(
       "fit_breakpoint",
       [](DoubleIn x, DoubleIn y, int min_side) {

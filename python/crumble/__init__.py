@@ -23,11 +23,11 @@ import numpy as np
 from . import _crumble
 from ._crumble import ConfigError, __version__  # noqa: F401
 from ._crumble import (box_count as _box_count, coordination_numbers, fit_breakpoint,  # noqa: F401
-                       fit_line, free_area_fraction, parameter_table)
+                       fit_line, free_area_fraction, measure_packing, parameter_table)
 
 __all__ = ["ConfigError", "Params", "load", "from_dict", "Experiment", "box_count", "find_cracks",
            "find_fragments", "free_area_fraction", "coordination_numbers", "fit_breakpoint", "fit_line",
-           "parameter_table", "fracture_analysis", "read_run"]
+           "measure_packing", "parameter_table", "fracture_analysis", "read_run"]
 
 
 # ---- parameters ---------------------------------------------------------------------
@@ -344,6 +344,16 @@ class Experiment:
                                 self.layer_contacts(), lc, mc)
         out["free_area_fraction"] = self._x.free_area_fraction if self._x.free_area_fraction >= 0 else None
         return out
+
+    def measure_packing(self, crack=None):
+        """measure_packing() of the present state (psi_6 order and local free area, as
+        summary.json has them for the packing at the start of fracture: open a run with
+        read_run(DIR, "checkpoint_end_relax.bin") for that one); crack: a flag per slot."""
+        p = self.particles(copy=True)
+        b = self.box
+        return measure_packing(p["x"], p["y"], p["radius"], p["group"], b[0], b[1], crack,
+                               self.params["analysis.crystal_psi6"], self.params["analysis.large_hole"],
+                               self.params["analysis.g6_range"])
 
 
 def read_run(run_dir, checkpoint="checkpoint_end_fracture.bin"):

@@ -102,6 +102,14 @@ std::vector<ParamSpec> make_table() {
            "box_min_size, as a box count of the crack map would)"),
       real("analysis.progress_strain", "-", "0.01", 0.0, 100.0, "crack analysis every this much fracture strain, rows of fracture_progress.csv (0: none)"),
       flag("analysis.progress_maps", "false", "... and a crack map at each, crack_maps/strain_S.png"),
+      // the packing at the start of fracture (analysis/packing_measures.hpp)
+      real("analysis.crystal_psi6", "-", "0.7", 0.0, 1.0,
+           "crystalline_fraction: the free powders with |psi_6| above this (1: a perfect hexagonal cell)"),
+      real("analysis.large_hole", "-", "0.2", 0.0, 1.0,
+           "large_hole_fraction: the free powders whose cell is more than this share free, (A_i - pi a_i^2) / A_i "
+           "(a touching hexagonal crystal: 0.093)"),
+      real("analysis.g6_range", "diameters", "20.0", 1.0, 1e6,
+           "g_6(r) and its decay length up to this distance, in mean diameters (at most half the width and height)"),
       // stages: a free flight of given duration
       real("stage.free.duration", "s", "", 0.0, inf, "duration of the free stage", true),
       // stage 1: compression under P_e (Fig. 2 (1)), by a piston wall or homogeneously

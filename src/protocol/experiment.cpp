@@ -248,6 +248,7 @@ void Experiment::begin_stage(const StageConfig& sc) {
   st_.rebuilds_before = e_.rebuilds;
   e_.set_contact(stage_contact(sc));
   stage_ = make_stage(sc.type);
+  if (stage_->analyze_at_end()) start_packing_.emplace(e_.p, e_.box);  // the packing the stage starts from
   auto x = context();
   stage_->begin(x, sc);
 }
@@ -349,6 +350,42 @@ void Experiment::analyze_and_record() {
             a.broken_contacts, a.initial_contacts, a.cracks.n_kept, a.cracks.cluster_sizes.size(), a.min_cluster,
             a.has_fractal ? fmt::format("{:.3f}", a.boxes.fractal_dimension) : "n/a",
             a.has_fractal ? fmt::format(" (R^2 {:.4f})", a.boxes.r2) : "");
+  const auto m = measure_start_packing(a);
+  for (const auto& k : packing_keys()) analysis_items_.emplace_back(k, m ? json_num(m->value(k)) : "null");
+  if (!m) return;
+  log_.info(
+      "packing at the start of fracture: psi_6 {:.3f} global, {:.3f} local, {:.3f} crystalline, g_6 decay "
+      "length {:.3g} diameters; local free area {:.4f} +- {:.4f}, {:.3f} large holes, {:.4f} at the crack "
+      "powders (rank correlation {:.3f})",
+      m->value("psi6_global"), m->value("psi6_local"), m->value("crystalline_fraction"), m->value("g6_decay_length"),
+      m->value("local_free_area_mean"), m->value("local_free_area_sd"), m->value("large_hole_fraction"),
+      m->value("crack_local_free_area_mean"), m->value("local_free_area_crack_rank_corr"));
+}
+
+std::optional<PackingReport> Experiment::measure_start_packing(const RunAnalysis& a) const {
+  std::optional<std::pair<Particles, Box>> start = start_packing_;
+  if (!start) {
+    // The end checkpoint of the stage before the analysed one holds that packing.
+    std::string name;
+    for (std::size_t k = 1; k < ps_.stages.size() && name.empty(); ++k)
+      if (make_stage(ps_.stages[k].type)->analyze_at_end()) name = "checkpoint_end_" + ps_.stages[k - 1].type + ".bin";
+    if (name.empty() || !fs::exists(fs::path(out_) / name)) {
+      log_.info("packing measures: no state at the start of fracture ({} not in {}); their keys are null",
+                name.empty() ? "no stage before it" : name, out_);
+      return std::nullopt;
+    }
+    Log quiet;
+    quiet.quiet = true;
+    const Experiment before = load(ps_, out_, name, quiet);
+    start.emplace(before.e_.p, before.e_.box);
+  }
+  std::vector<std::uint8_t> crack_by_id(e_.p.size(), 0);
+  for (std::size_t i = 0; i < e_.p.size(); ++i) crack_by_id[static_cast<std::size_t>(e_.p.id[i])] = a.cracks.kept[i];
+  PackingOptions o;
+  o.crystal_psi6 = ps_.real("analysis.crystal_psi6");
+  o.large_hole = ps_.real("analysis.large_hole");
+  o.g6_range = ps_.real("analysis.g6_range");
+  return measure_packing(start->first, start->second, crack_by_id, o);
 }
 
 void Experiment::progress_row() {

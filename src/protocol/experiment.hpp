@@ -2,11 +2,13 @@
 // The paper's numerical experiment (section 3, Fig. 2) as a sequence of stages with
 // end criteria, restartable bit for bit from checkpoints.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/parameters.hpp"
+#include "analysis/packing_measures.hpp"
 #include "analysis/run_analysis.hpp"
 #include "integrate/engine.hpp"
 #include "io/log.hpp"
@@ -66,6 +68,10 @@ class Experiment {
   // Crack analysis of the current state (map PNG written unless map_path is empty).
   RunAnalysis analyze_now(const std::string& map_path) const;
   void progress_row();  // a row of fracture_progress.csv (and a crack map if asked)
+  // The packing measures (analysis/packing_measures.hpp) of the state at the start of the
+  // analysed (fracture) stage, with the crack powders of `a`; nullopt when that state is
+  // neither in memory nor in the run directory (the end checkpoint of the stage before).
+  std::optional<PackingReport> measure_start_packing(const RunAnalysis& a) const;
 
   const ParamSet& ps_;
   std::string out_;
@@ -75,6 +81,9 @@ class Experiment {
   std::unique_ptr<Stage> stage_;  // the current stage, while one runs
   std::vector<std::pair<double, std::string>> pvd_;  // (time, file) of snapshots
   std::vector<std::pair<std::string, std::string>> analysis_items_;
+  // The powders when the analysed stage began in this session (not in checkpoints: a
+  // resumed run reads them from the previous stage's end checkpoint instead).
+  std::optional<std::pair<Particles, Box>> start_packing_;
   bool announced_ = false;  // time step and size logged by this session's first run()
   std::uint64_t ts_rows_ = 0;  // rows written to timeseries.csv (kept in checkpoints)
   std::uint64_t progress_rows_ = 0;  // ... and to fracture_progress.csv

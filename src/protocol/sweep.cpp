@@ -22,6 +22,7 @@
 #include <toml++/toml.h>
 
 #include "analysis/breakpoint.hpp"
+#include "analysis/packing_measures.hpp"
 #include "core/parameters.hpp"
 #include "core/stop_request.hpp"
 
@@ -223,22 +224,27 @@ int run_point(const SweepPlan& plan, const SweepPoint& pt, const std::string& ex
 }
 
 std::vector<std::string> write_sweep_tables(const SweepPlan& plan) {
-  const std::vector<std::string> keys = {"particles",          "fractal_dimension",     "fractal_fit_r2",
+  std::vector<std::string> keys = {"particles",          "fractal_dimension",     "fractal_fit_r2",
                                          "free_area_fraction", "mean_coordination",     "six_contact_fraction",
                                          "crack_powders",      "crack_clusters",        "broken_contacts",
                                          "fragments",          "fragments_min_cluster", "largest_fragment_fraction",
                                          "second_fragment_fraction", "peak_shear_strain", "fractured_at_strain",
                                          "saturated_at_strain", "crack_bottom_fraction", "crack_top_fraction",
                                          "wall_seconds"};
+  // The packing measures (analysis/packing_measures.cpp, one registry line each) before wall_seconds.
+  const auto packing = packing_keys();
+  keys.insert(keys.end() - 1, packing.begin(), packing.end());
   std::ofstream csv(fs::path(plan.out) / "sweep.csv");
   csv << "chi,delta,seed,run_dir,status";
   for (const auto& k : keys) csv << "," << k;
   csv << "\n";
   // Per (chi, Delta): mean and sample standard deviation over the seeds.
-  const std::vector<std::string> stat_keys = {"fractal_dimension", "free_area_fraction", "six_contact_fraction",
+  std::vector<std::string> stat_keys = {"fractal_dimension", "free_area_fraction", "six_contact_fraction",
                                               "mean_coordination", "crack_powders",       "crack_clusters",
                                               "fragments_min_cluster", "largest_fragment_fraction",
                                               "crack_bottom_fraction", "crack_top_fraction"};
+  for (const auto& k : packing)
+    if (k != "order_powders") stat_keys.push_back(k);
   std::map<std::pair<double, double>, std::map<std::string, std::vector<double>>> vals;
   std::vector<std::string> failed;
   for (const auto& pt : plan.points) {

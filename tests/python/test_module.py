@@ -173,6 +173,34 @@ def test_analysis_on_arrays_gives_summary_json(tiny_run):
     assert a["fragment_sizes"].sum() == 144 and a["fragment_sizes"][0] > 72  # the layers hold one big piece
 
 
+def test_packing_measures_on_arrays_give_summary_json(tiny_run):
+    # psi_6 and local free area of the packing at the start of fracture, the crack powders
+    # (by id) of its end: the numbers of summary.json.
+    s = json.loads((tiny_run / "summary.json").read_text())
+    end = crumble.read_run(tiny_run)
+    kept = end.analyze()["cracks"]["kept"]
+    crack_by_id = np.zeros(len(kept), dtype=np.uint8)
+    crack_by_id[end.particles()["id"]] = kept
+    e = crumble.read_run(tiny_run, "checkpoint_end_relax.bin")
+    p = e.particles(copy=True)
+    m = e.measure_packing(crack=crack_by_id[p["id"]])
+    for k in ("psi6_global", "psi6_local", "crystalline_fraction", "g6_decay_length", "order_powders",
+              "local_free_area_mean", "local_free_area_sd", "large_hole_fraction", "crack_local_free_area_mean",
+              "local_free_area_crack_rank_corr"):
+        assert k in s, k
+        assert (m[k] is None and s[k] is None) or m[k] == pytest.approx(s[k], rel=1e-12), k
+    assert len(m["fields"]["psi6"]) == 144
+    # a hand-made hexagonal crystal of touching discs: psi_6 = 1, s = 1 - pi / (2 sqrt 3)
+    i, j = np.meshgrid(np.arange(10), np.arange(8))
+    x = (i + 0.5 * (j % 2)).ravel().astype(float)
+    y = (np.sqrt(3) / 2 * j).ravel()
+    h = crumble.measure_packing(x, y, np.full(80, 0.5), np.zeros(80), 0.0, 10.0)
+    assert h["psi6_global"] == pytest.approx(1.0, abs=1e-12)
+    assert h["local_free_area_mean"] == pytest.approx(1 - np.pi / (2 * np.sqrt(3)), abs=1e-12)
+    assert h["crack_local_free_area_mean"] is None
+    assert h["order_powders"] == 60  # the top and bottom rows' cells touch the bounds
+
+
 def test_box_count_equals_crumble_boxcount(tmp_path):
     rng = np.random.default_rng(4)
     t = rng.uniform(0, 1, 400)
