@@ -125,3 +125,31 @@ end = "strain"
   EXPECT_NE(r.out.find("analysis.crack_reference"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("no 'relax' stage"), std::string::npos) << r.out;
 }
+
+TEST(AnalyzeCommand, PackingMeasuresReadTheRelaxationsEnd) {
+  // The run measured the packing as the fracture began (in memory); analyze reads it
+  // from checkpoint_end_relax.bin: the same numbers, and its thresholds apply.
+  const fs::path d = fs::temp_directory_path() / "crumble_analyze_packing";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const fs::path run = crumble::test::short_run(d);
+  const auto first = slurp(run / "summary.json");
+  const char* keys[] = {"psi6_global",        "psi6_local",          "crystalline_fraction", "local_free_area_mean",
+                        "local_free_area_sd", "large_hole_fraction", "order_powders"};
+  ASSERT_GT(crumble::test::json_number(first, "order_powders"), 0) << first;
+  auto r = sh("analyze " + run.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto again = slurp(run / "summary.json");
+  for (const char* k : keys) EXPECT_EQ(crumble::test::json_number(again, k), crumble::test::json_number(first, k)) << k;
+  r = sh("analyze " + run.string() + " --set analysis.crystal_psi6=0 --set analysis.large_hole=1");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto set = slurp(run / "summary.json");
+  EXPECT_EQ(crumble::test::json_number(set, "crystalline_fraction"), 1.0);  // every |psi_6| > 0
+  EXPECT_EQ(crumble::test::json_number(set, "large_hole_fraction"), 0.0);   // no cell is all free
+  EXPECT_EQ(crumble::test::json_number(set, "psi6_global"), crumble::test::json_number(first, "psi6_global"));
+  // Without the packing's checkpoint the keys are null.
+  fs::remove(run / "checkpoint_end_relax.bin");
+  r = sh("analyze " + run.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(slurp(run / "summary.json").find("\"psi6_global\": null"), std::string::npos);
+}
