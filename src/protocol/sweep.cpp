@@ -23,6 +23,7 @@
 
 #include "analysis/breakpoint.hpp"
 #include "analysis/kink_or_smooth.hpp"
+#include "analysis/packing_measures.hpp"
 #include "core/parameters.hpp"
 #include "core/stop_request.hpp"
 
@@ -224,7 +225,7 @@ int run_point(const SweepPlan& plan, const SweepPoint& pt, const std::string& ex
 }
 
 std::vector<std::string> write_sweep_tables(const SweepPlan& plan) {
-  const std::vector<std::string> keys = {"particles",          "fractal_dimension",     "fractal_fit_r2",
+  std::vector<std::string> keys = {"particles",          "fractal_dimension",     "fractal_fit_r2",
                                          "free_area_fraction", "mean_coordination",     "six_contact_fraction",
                                          "crack_powders",      "crack_clusters",        "broken_contacts",
                                          "fragments",          "fragments_min_cluster", "largest_fragment_fraction",
@@ -232,16 +233,21 @@ std::vector<std::string> write_sweep_tables(const SweepPlan& plan) {
                                          "saturated_at_strain", "crack_bottom_fraction", "crack_top_fraction",
                                          "prefracture_lost_contacts", "prefracture_damaged_fraction",
                                          "wall_seconds"};
+  // The packing measures (analysis/packing_measures.cpp, one registry line each) before wall_seconds.
+  const auto packing = packing_keys();
+  keys.insert(keys.end() - 1, packing.begin(), packing.end());
   std::ofstream csv(fs::path(plan.out) / "sweep.csv");
   csv << "chi,delta,seed,run_dir,status";
   for (const auto& k : keys) csv << "," << k;
   csv << "\n";
   // Per (chi, Delta): mean and sample standard deviation over the seeds.
-  const std::vector<std::string> stat_keys = {"fractal_dimension", "free_area_fraction", "six_contact_fraction",
+  std::vector<std::string> stat_keys = {"fractal_dimension", "free_area_fraction", "six_contact_fraction",
                                               "mean_coordination", "crack_powders",       "crack_clusters",
                                               "fragments_min_cluster", "largest_fragment_fraction",
                                               "crack_bottom_fraction", "crack_top_fraction",
                                               "prefracture_damaged_fraction"};
+  for (const auto& k : packing)
+    if (k != "order_powders") stat_keys.push_back(k);
   std::map<std::pair<double, double>, std::map<std::string, std::vector<double>>> vals;
   std::vector<std::string> failed;
   for (const auto& pt : plan.points) {
@@ -285,9 +291,10 @@ std::vector<std::string> write_sweep_tables(const SweepPlan& plan) {
   // its spread by a bootstrap over seeds (each Delta's seeds resampled with replacement);
   // then sudden or gradual (analysis/kink_or_smooth.hpp) on every seed's value. S_f's
   // rows come first (the paper's Delta_g, Fig. 5).
-  const std::vector<std::string> shape_keys = {"free_area_fraction", "fractal_dimension", "six_contact_fraction",
-                                               "mean_coordination", "crack_powders", "fragments_min_cluster",
-                                               "largest_fragment_fraction"};
+  std::vector<std::string> shape_keys = {"free_area_fraction",    "fractal_dimension",        "six_contact_fraction",
+                                         "mean_coordination",     "crack_powders",            "fragments_min_cluster",
+                                         "largest_fragment_fraction", "psi6_global",          "psi6_local",
+                                         "crystalline_fraction",  "local_free_area_sd",       "large_hole_fraction"};
   std::ofstream bp(fs::path(plan.out) / "breakpoints.csv");
   bp << "chi,delta_g,slope_left,slope_right,rms,points,y_break,delta_g_boot_mean,delta_g_boot_sd,delta_g_p16,"
         "delta_g_p84,boot_samples,measure,delta_aicc,smooth_degree,kink_share,kink_breakpoint,kink_breakpoint_sd\n";
