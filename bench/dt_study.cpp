@@ -60,7 +60,9 @@ int main() {
   cp.eta_s = 5e-5;
   Particles two;
   two.add(0, 0, a, 0, 0, 0, Group::Free, rho, 0);
-  const auto rule = auto_time_step(two, cp, rho, 2.0, 1.0, 1.0);  // safety 1: dt = period
+  TimeStepRule r;
+  r.safety = 1.0;  // dt = period
+  const auto rule = auto_time_step(two, cp, rho, r);
   const double kH = Hertz::k_H(cp.hertz, a, a), m = 4.0 / 3.0 * M_PI * rho * a * a * a, ms = 0.5 * m;
   const double beta = std::tgamma(0.4) * std::tgamma(0.5) / std::tgamma(0.9);
   std::printf("# period of the auto rule %.4g s at overlap %.3g m; dt = safety x period\n", rule.period, rule.overlap);

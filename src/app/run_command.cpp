@@ -12,6 +12,7 @@
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "protocol/experiment.hpp"
+#include "protocol/resources.hpp"
 #include "protocol/validate.hpp"
 
 namespace crumble {
@@ -213,6 +214,7 @@ int run_command(const RunOptions& o) {
     Log log((fs::path(out) / "log.txt").string());
     log.info("crumble {} {} {} -> {}", CRUMBLE_VERSION, resuming ? "resume" : branching ? "run --from" : "run",
              resuming ? out : branching ? o.from : o.case_file, out);
+    if (!resuming) log.info("{}", describe_estimate(estimate_run(ps, omp_get_max_threads())));
     int rc = 0;
     if (branching) {
       log.info("branched from {} (stage {} of {}; its log holds what came before){}{}", o.from, branch_step + 1,

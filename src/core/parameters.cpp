@@ -71,6 +71,10 @@ std::vector<ParamSpec> make_table() {
       real("time.overlap_factor", "-", "2.0", 0.0, 100.0, "auto dt: largest overlap expected, in units of d0"),
       real("time.overlap_floor", "%", "1.0", 0.0, 50.0, "auto dt: lower bound of that overlap, % of the diameter",
            true),
+      real("time.jump_tolerance", "-", "0.002", 0.0, 1.0,
+           "auto dt: an adhesive rebound's speed error from the force jump at departure, k_H d0^1.5 dt / 2 m*, at most "
+           "this fraction of the fastest approach (only where such contacts rebound; docs/reliability.md)",
+           true),
       flag("time.look_ahead", "true",
            "the force pass also takes the next half kick and drift of the free powders (one pass over them per step "
            "instead of two; the same bits as false)"),

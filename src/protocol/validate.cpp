@@ -1,5 +1,7 @@
 #include "protocol/validate.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 #include <filesystem>
 #include <numeric>
@@ -8,6 +10,7 @@
 
 #include "io/particle_csv.hpp"
 #include "protocol/input_check.hpp"
+#include "protocol/resources.hpp"
 #include "protocol/sample.hpp"
 #include "protocol/setup.hpp"
 
@@ -109,6 +112,8 @@ void validate_case(const ParamSet& ps) {
                                     "diameters and a free core: need ny >= {}",
                                     ny, layer, static_cast<int>(std::ceil(2.0 * layer + 3.0))));
   }
+  // A sample that cannot fit in memory, before anything is allocated for it.
+  check_memory(ps, omp_get_max_threads());
   // The powders themselves: placements the run could not survive.
   if (grid) check_grid(ps);
   else check_file(ps);
