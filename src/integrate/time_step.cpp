@@ -49,12 +49,10 @@ Bound jump_bound(const std::vector<PairOf>& pairs, const ContactParams& cp, cons
     const double dmax = hertz_max_overlap(q.kH, q.mstar, s.v);
     if (dmax <= std::pow(2.5, 2.0 / 3.0) * q.d0) continue;  // captured
     const double dt = 2.0 * rule.jump_tolerance * q.mstar * s.v / q.pull;
-    if (dt < b.dt) {
-      const double vout = std::sqrt(s.v * s.v - 2.0 * q.pull * dmax / q.mstar);
-      b = {dt, fmt::format("the adhesion's jump k_H d0^(3/2) at departure, for a rebound at {:.4g} m/s ({}; "
-                           "rebound speed {:.4g} m/s, within {} x {:.4g} m/s: time.jump_tolerance)",
-                           s.v, s.source, vout, rule.jump_tolerance, s.v)};
-    }
+    if (dt < b.dt)
+      b = {dt, fmt::format("the adhesion's jump k_H d0^(3/2) at departure, for a rebound at {:.4g} m/s ({}): "
+                           "k_H d0^(3/2) dt / 2 m* <= {} x {:.4g} m/s (time.jump_tolerance)",
+                           s.v, s.source, rule.jump_tolerance, s.v)};
   }
   return b;
 }

@@ -158,8 +158,8 @@ std::string describe_estimate(const RunEstimate& r) {
         r.threads, 1e9 * powder_step_thread_seconds, hours(1000 * r.step_seconds));
     if (r.compress_steps > 0)
       s += fmt::format(
-          "; the compression's time limit is {} steps of {:.4g} s (about {}; it usually ends at rest "
-          "earlier: the 200 x 200 runs in 0.3-0.4 M steps)",
+          "; the compression's time limit is {} steps of {:.4g} s (about {}; the 200 x 200 runs came "
+          "to rest within 25-30% of theirs)",
           r.compress_steps, r.dt, hours(static_cast<double>(r.compress_steps) * r.step_seconds));
   }
   return s;
