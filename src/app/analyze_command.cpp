@@ -84,7 +84,9 @@ int analyze_command(const std::string& dir, const std::vector<std::string>& sets
     }
     // Runs from before format 6 (or a --from run): the damage before the fracture from
     // the compression's and the relaxation's end checkpoints.
-    if (x.state().prefracture_lost < 0 && fs::exists(fs::path(dir) / "checkpoint_end_compress.bin") &&
+    // So is analysis.prefracture_reference = "compression" (the network of the compression's end).
+    const bool from_end = ps.text("analysis.prefracture_reference") == "compression";
+    if ((x.state().prefracture_lost < 0 || from_end) && fs::exists(fs::path(dir) / "checkpoint_end_compress.bin") &&
         fs::exists(fs::path(dir) / "checkpoint_end_relax.bin")) {
       Log quiet;
       quiet.quiet = true;

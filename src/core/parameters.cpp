@@ -101,6 +101,9 @@ std::vector<ParamSpec> make_table() {
       real("analysis.prefracture_warn", "-", "0.03", 0.0, 1.0,
            "warn when more than this share of the free powders lost a contact of the formed network before the "
            "fracture (the sample must be whole then; docs/fidelity.md)"),
+      choice("analysis.prefracture_reference", "\"adhesion\"", {"adhesion", "compression"},
+             "the damage before the fracture counts the contacts lost since adhesion first acted on the formed "
+             "packing (the settle's start, or the compression's end), or since the compression's end"),
       integer("analysis.map_width", "px", "1600", 100, 20000, "crack map PNG width"),
       real("analysis.box_min_size", "diameters", "1.0", 0.0, 100.0,
            "smallest box of the D_f count, in mean powder diameters", true),

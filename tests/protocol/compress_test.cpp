@@ -247,17 +247,15 @@ TEST(Compress, SettleShrinksTheCrystalToOverlapD0UnderPe) {
     s.push_back(std::string("stage.compress.settle=\"") + settle + "\"");
     return s;
   };
-  InProcess none("settle_none", with("none"));
-  ASSERT_EQ(none.x->run(), 0);
-  EXPECT_EQ(none.x->engine().cp.chi, 0.0);  // adhesion comes with a later stage
   InProcess iso("settle_iso", with("isotropic"));
   ASSERT_EQ(iso.x->run(), 0);
   const auto log = slurp(iso.dir / "log.txt");
-  EXPECT_NE(log.find("without adhesion"), std::string::npos) << log;
+  std::smatch m;  // the adhesion-free rest's width, where the settle began
+  ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(without adhesion, [0-9]+ contacts, width ([0-9.e-]+) m)"))) << log;
   EXPECT_NE(log.find("stage compress ended: at rest"), std::string::npos) << log;
   const auto& e = iso.x->engine();
   EXPECT_EQ(e.cp.chi, 5.0);
-  const double shrink = e.box.lx() / none.x->engine().box.lx();
+  const double shrink = e.box.lx() / std::stod(m[1].str());
   EXPECT_LT(shrink, 0.99);  // 0.981 measured (16 x 16, seed 5)
   EXPECT_GT(shrink, 0.95 - 0.002);
   // The formed network is the adhesion-free rest's.

@@ -98,7 +98,9 @@ void CompressStage::start_settle(StageContext& x, const StageConfig& sc, const s
   settling_ = true;
   settle_step_ = x.st.stage_step;
   settle_f_ = -1.0;
-  x.st.formed = e.touching_pairs();  // the network adhesion now acts on
+  // The network adhesion now acts on (analysis.prefracture_reference = "compression": the
+  // stage's end instead, taken when the layers are picked).
+  if (x.ps.text("analysis.prefracture_reference") == "adhesion") x.st.formed = e.touching_pairs();
   if (settle_ == Settle::Isotropic && mode_id_ != compress_mode_id("isotropic")) {
     mode_id_ = compress_mode_id("isotropic");
     mode_ = make_compress_mode(mode_id_);
@@ -109,9 +111,9 @@ void CompressStage::start_settle(StageContext& x, const StageConfig& sc, const s
   set_settle_chi(x, sc);
   restart_window(x);
   x.st.stage_total = x.st.stage_step + time_limit_steps(x, sc);
-  x.log.info("compress: {} without adhesion, {} contacts; adhesion on (chi = {:g}%{}), {}, until at rest again "
-             "(at most {:.4g} s more)",
-             why, x.st.formed.size(), x.ps.real("contact.chi"),
+  x.log.info("compress: {} without adhesion, {} contacts, width {:.6g} m, height {:.6g} m; adhesion on (chi = {:g}%{}), "
+             "{}, until at rest again (at most {:.4g} s more)",
+             why, e.touching, e.box.lx(), e.walls.back().y - e.walls.front().y, x.ps.real("contact.chi"),
              sc.real("settle_ramp") > 0 ? fmt::format(" over {:g} s", sc.real("settle_ramp")) : std::string(),
              settle_ == Settle::Mode ? "in the compression's mode" : "height and width free (isotropic)",
              static_cast<double>(x.st.stage_total - x.st.stage_step) * e.set.dt);
