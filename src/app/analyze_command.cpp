@@ -93,15 +93,8 @@ int analyze_command(const std::string& dir, const std::vector<std::string>& sets
       auto formed = Experiment::load(ps, dir, "checkpoint_end_compress.bin", quiet).engine().touching_pairs();
       auto relax = Experiment::load(ps, dir, "checkpoint_end_relax.bin", quiet);
       const Engine& r = relax.engine();
-      const PrefractureDamage d = prefracture_damage(r.p, formed, r.touching_pairs());
-      x.set_prefracture_damage(d);
-      write_prefracture_map((fs::path(dir) / "crack_map_relax.png").string(), r.p, r.box, d,
-                            static_cast<int>(ps.integer("analysis.map_width")),
-                            fmt::format("before the fracture: chi = {:g}%, Delta = {:g}%, black: lost a contact",
-                                        ps.real("contact.chi"), ps.real("sample.delta")));
-      log.info("before the fracture (checkpoint_end_compress.bin to checkpoint_end_relax.bin): {} of {} contacts gone, "
-               "{:.2f}% of the free powders lost one",
-               d.lost_contacts, d.formed_contacts, 100.0 * d.damaged_fraction());
+      log.info("damage before the fracture: from checkpoint_end_compress.bin to checkpoint_end_relax.bin");
+      x.record_prefracture_damage(prefracture_damage(r.p, formed, r.touching_pairs()), r.p, r.box);
     }
     x.reanalyze();
     log.info("updated {}/summary.json and crack_map.png", dir);

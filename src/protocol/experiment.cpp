@@ -262,11 +262,11 @@ void Experiment::begin_stage(const StageConfig& sc) {
   if (stage_->analyze_at_end()) start_packing_.emplace(e_.p, e_.box);  // the packing the stage starts from
   auto x = context();
   stage_->begin(x, sc);
-  if (stage_->analyze_at_end() && !st_.formed.empty()) record_prefracture_damage();
+  if (stage_->analyze_at_end() && !st_.formed.empty())
+    record_prefracture_damage(prefracture_damage(e_.p, st_.formed, e_.touching_pairs()), e_.p, e_.box);
 }
 
-void Experiment::record_prefracture_damage() {
-  const PrefractureDamage d = prefracture_damage(e_.p, st_.formed, e_.touching_pairs());
+void Experiment::record_prefracture_damage(const PrefractureDamage& d, const Particles& p, const Box& box) {
   st_.prefracture_formed = static_cast<std::int64_t>(d.formed_contacts);
   st_.prefracture_lost = static_cast<std::int64_t>(d.lost_contacts);
   st_.prefracture_damaged = d.damaged_fraction();
@@ -280,16 +280,10 @@ void Experiment::record_prefracture_damage() {
                               "(docs/fidelity.md, the sample whole before the fracture)",
                               warn)
                 : "");
-  write_prefracture_map((fs::path(out_) / "crack_map_relax.png").string(), e_.p, e_.box, d,
+  write_prefracture_map((fs::path(out_) / "crack_map_relax.png").string(), p, box, d,
                         static_cast<int>(ps_.integer("analysis.map_width")),
                         fmt::format("before the fracture: chi = {:g}%, Delta = {:g}%, black: lost a contact",
                                     ps_.real("contact.chi"), ps_.real("sample.delta")));
-}
-
-void Experiment::set_prefracture_damage(const PrefractureDamage& d) {
-  st_.prefracture_formed = static_cast<std::int64_t>(d.formed_contacts);
-  st_.prefracture_lost = static_cast<std::int64_t>(d.lost_contacts);
-  st_.prefracture_damaged = d.damaged_fraction();
 }
 
 std::int64_t Experiment::broken_now(std::vector<std::uint32_t>* per_slot) const {

@@ -37,9 +37,11 @@ class Experiment {
   // Replaces the crack analysis's initial contact network (id pairs, sorted), e.g. with
   // the one at the start of another stage (`crumble analyze --set analysis.crack_reference=...`).
   void set_initial_contacts(std::vector<IdPair> initial) { st_.initial = std::move(initial); }
-  // Sets the damage before the fracture (summary.json's prefracture_*), e.g. computed by
-  // `crumble analyze` from the compression's and the relaxation's end checkpoints.
-  void set_prefracture_damage(const PrefractureDamage& d);
+  // The damage before the fracture of the packing (p, box) the fracture starts from:
+  // summary.json's prefracture_*, the log (a warning above analysis.prefracture_warn) and
+  // crack_map_relax.png. A run calls it at the fracture's start; `crumble analyze` with
+  // the compression's and the relaxation's end checkpoints.
+  void record_prefracture_damage(const PrefractureDamage& d, const Particles& p, const Box& box);
   // Runs the remaining stages, or at most max_steps steps of them (>= 0), after which a
   // later call goes on exactly where this one stopped. Returns 0, or 1 after a blow-up
   // (message logged), or 128 + signal after a stop request (core/stop_request.hpp): the
@@ -59,9 +61,6 @@ class Experiment {
   Experiment(const ParamSet& ps, std::string out_dir, Log& log, bool);
   void begin_stage(const StageConfig& sc);
   void end_stage(const StageConfig& sc, const std::string& reason);
-  // At the fracture's start: the formed network's contacts gone since (log, summary,
-  // crack_map_relax.png).
-  void record_prefracture_damage();
   ContactParams stage_contact(const StageConfig& sc) const;
   StageContext context() { return StageContext{e_, st_, ps_, log_}; }
   std::int64_t broken_now(std::vector<std::uint32_t>* per_slot) const;
