@@ -295,8 +295,10 @@ TEST(Compress, SettleNeedsAnAdhesionFreeCompression) {
 
 TEST(Compress, SettleContinuesExactlyFromACheckpointInsideIt) {
   // The settle with a ramp: cut after the adhesion came on, resumed, the same end bit for bit.
+  // Each phase is cut by a time limit of 3 ms (about 55,000 steps; the settle's rest at gain
+  // 0.05 would take 16 times longer), which a resume must also keep.
   const std::vector<std::string> s = {"stage.compress.adhesion=false", "stage.compress.settle=\"isotropic\"",
-                                      "stage.compress.settle_ramp=2e-3"};
+                                      "stage.compress.settle_ramp=2e-3", "stage.compress.max_time=3e-3"};
   InProcess full("settle_full", s);
   ASSERT_EQ(full.x->run(), 0);
   fs::path dir;

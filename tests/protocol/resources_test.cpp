@@ -24,6 +24,14 @@ using namespace crumble::test;
 namespace fs = std::filesystem;
 
 namespace {
+// Under AddressSanitizer a process's resident memory is not the run's: the shadow memory,
+// the redzones and the quarantine of freed blocks (256 MB by default) come on top.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAsan = true;
+#else
+constexpr bool kAsan = false;
+#endif
+
 struct Measured {
   int code = -1;
   std::string out;
@@ -90,7 +98,7 @@ TEST(Resources, ASampleThatCannotFitIsRefusedBeforeAllocating) {
   EXPECT_NE(m.out.find("available ("), std::string::npos) << m.out;
   EXPECT_FALSE(fs::exists(dir / "run"));
   // Refused before the sample existed: 10^10 powders' radii alone would be 80 GB.
-  EXPECT_LT(m.peak_bytes, 40e6) << m.out;
+  if (!kAsan) EXPECT_LT(m.peak_bytes, 40e6) << m.out;
 }
 
 TEST(Resources, AFakedSmallMemoryRefusesAModestSampleAndLetsItRunWithEnough) {
@@ -114,6 +122,7 @@ TEST(Resources, AFakedSmallMemoryRefusesAModestSampleAndLetsItRunWithEnough) {
 }
 
 TEST(Resources, TheEstimateIsWithin30PercentOfTheMeasuredPeak) {
+  if (kAsan) GTEST_SKIP() << "AddressSanitizer's shadow memory and quarantine are not the run's memory";
   const auto dir = scratch_dir("resources", "peak");
   for (int n : {48, 100, 200}) {
     const auto toml = dense_case(dir, n);

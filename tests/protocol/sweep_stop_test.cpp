@@ -1,8 +1,8 @@
 // A sweep stopped by SIGTERM passes the signal to its runs, which stop cleanly with a
 // checkpoint; no new run starts; the same sweep command later finishes only what is
 // missing, and the table equals that of an uninterrupted sweep. Locally and under mpirun.
-// The runs last over a second (fracture run on to strain 2.5, whatever the fracture end's
-// default; 1.2 s on the Xeon VM of 2026-12-15), so the signal finds them running.
+// The runs last over a second (fracture run on to strain 0.8, whatever the fracture end's
+// default; 2.8 s on the Intel Xeon VM of 2026-12-18), so the signal finds them running.
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
@@ -40,7 +40,7 @@ cycles = 0.5
 gamma0 = 0.01
 [[stage]]
 type = "fracture"
-max_strain = 2.5
+max_strain = 0.8
 end = "strain"
 [output]
 timeseries_every = 1000
