@@ -19,7 +19,9 @@
 #include "analysis/free_area.hpp"
 #include "analysis/layer_contacts.hpp"
 #include "analysis/line_fit.hpp"
+#include "analysis/nonaffine.hpp"
 #include "analysis/packing_measures.hpp"
+#include "analysis/rigidity.hpp"
 #include "app/commands.hpp"
 #include "io/config.hpp"
 #include "protocol/experiment.hpp"
@@ -313,7 +315,7 @@ PYBIND11_MODULE(_crumble, m) {
       [](DoubleIn x, DoubleIn y, DoubleIn radius,
          py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast> group, double xlo, double xhi,
          std::optional<py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>> crack, double crystal_psi6,
-         double large_hole, double g6_range) {
+         double large_hole, double g6_range, bool frictional, int rattler_contacts) {
         const std::size_t n = static_cast<std::size_t>(x.size());
         if (static_cast<std::size_t>(y.size()) != n || static_cast<std::size_t>(radius.size()) != n ||
             static_cast<std::size_t>(group.size()) != n || (crack && static_cast<std::size_t>(crack->size()) != n))
@@ -323,6 +325,7 @@ PYBIND11_MODULE(_crumble, m) {
         const Packing pk{span_of(x), span_of(y), span_of(radius), {group.data(), n}, c, xlo, xhi};
         PackingOptions o;
         o.crystal_psi6 = crystal_psi6, o.large_hole = large_hole, o.g6_range = g6_range;
+        o.frictional = frictional, o.rattler_contacts = rattler_contacts;
         const PackingReport r = measure_packing(pk, o);
         py::dict d, f;
         for (const auto& [k, v] : r.scalars) d[k.c_str()] = std::isfinite(v) ? py::object(py::float_(v)) : py::none();
@@ -332,11 +335,54 @@ PYBIND11_MODULE(_crumble, m) {
       },
       py::arg("x"), py::arg("y"), py::arg("radius"), py::arg("group"), py::arg("xlo"), py::arg("xhi"),
       py::arg("crack") = py::none(), py::arg("crystal_psi6") = 0.7, py::arg("large_hole") = 0.2,
-      py::arg("g6_range") = 20.0,
-      "The packing measures of summary.json (psi_6 order, local free area) on arrays, periodic in x over "
-      "[xlo, xhi), closed at the lowest and highest powder edge; crack: a flag per powder (the crack keys are "
-      "None without it); 'fields': the per-powder values (psi6, psi6_angle, local_free_area, cell_area, "
-      "tessellation_edge).");
+      py::arg("g6_range") = 20.0, py::arg("frictional") = true, py::arg("rattler_contacts") = 2,
+      "The packing measures of summary.json (psi_6 order, local free area, coordination against the isostatic "
+      "value and rattlers) on arrays, periodic in x over [xlo, xhi), closed at the lowest and highest powder edge; "
+      "crack: a flag per powder (the crack keys are None without it); frictional: z_iso = 3, else 4; 'fields': "
+      "the per-powder values (psi6, psi6_angle, local_free_area, cell_area, contacts, tessellation_edge).");
+  m.def(
+      "nonaffine_motion",
+      [](DoubleIn x0, DoubleIn y0, DoubleIn x1, DoubleIn y1, DoubleIn radius,
+         py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast> include, double xlo, double lx0,
+         double lx1, double cutoff, double threshold, double range) {
+        const std::size_t n = static_cast<std::size_t>(x0.size());
+        if (static_cast<std::size_t>(include.size()) != n)
+          throw py::value_error("nonaffine_motion: one include flag per powder");
+        NonaffineOptions o;
+        o.cutoff = cutoff, o.threshold = threshold, o.range = range;
+        const NonaffineResult r = nonaffine_motion(
+            {span_of(x0), span_of(y0), span_of(x1), span_of(y1), span_of(radius), {include.data(), n}, xlo, lx0, lx1},
+            o);
+        auto num = [](double v) { return std::isfinite(v) ? py::object(py::float_(v)) : py::none(); };
+        py::dict d;
+        d["powders"] = r.powders;
+        d["mean"] = num(r.mean), d["median"] = num(r.median), d["p95"] = num(r.p95);
+        d["rearranging"] = num(r.rearranging), d["corr_length"] = num(r.correlation_length);
+        d["d2min"] = copy(r.d2min);
+        return d;
+      },
+      py::arg("x0"), py::arg("y0"), py::arg("x1"), py::arg("y1"), py::arg("radius"), py::arg("include"),
+      py::arg("xlo"), py::arg("lx0"), py::arg("lx1"), py::arg("cutoff") = 2.5, py::arg("threshold") = 0.01,
+      py::arg("range") = 20.0,
+      "D2_min (Falk and Langer 1998) of the included powders from state 0 to state 1 (the same powders in the same "
+      "order; periodic in x with widths lx0, lx1): per neighbour, in mean diameters squared, neighbours within "
+      "cutoff mean diameters at state 0; mean, median, p95, rearranging share (above threshold), corr_length (in "
+      "mean diameters, None when it does not decay) and d2min per powder (NaN: not measured), as summary.json's "
+      "d2min_* keys.");
+  m.def(
+      "initial_modulus",
+      [](DoubleIn strain, DoubleIn stress, double window) {
+        const ModulusFit f = initial_modulus(span_of(strain), span_of(stress), window);
+        py::dict d;
+        d["modulus"] = std::isfinite(f.modulus) ? py::object(py::float_(f.modulus)) : py::none();
+        d["r2"] = std::isfinite(f.r2) ? py::object(py::float_(f.r2)) : py::none();
+        d["points"] = f.points;
+        return d;
+      },
+      py::arg("strain"), py::arg("stress"), py::arg("window") = 0.005,
+      "The initial slope of stress against strain over `window` of strain from the first point (the first rising "
+      "stretch), as summary.json's shear_modulus_* (stress: shear force per width); None with fewer than 3 "
+      "points.");
   m.def(
       "fit_breakpoint",
       [](DoubleIn x, DoubleIn y, int min_side) {

@@ -27,7 +27,8 @@ from ._crumble import (box_count as _box_count, coordination_numbers, fit_breakp
 
 __all__ = ["ConfigError", "Params", "load", "from_dict", "Experiment", "box_count", "find_cracks",
            "find_fragments", "free_area_fraction", "coordination_numbers", "fit_breakpoint", "kink_or_smooth", "fit_line",
-           "measure_packing", "parameter_table", "fracture_analysis", "read_run"]
+           "measure_packing", "nonaffine_motion", "initial_modulus", "parameter_table", "fracture_analysis",
+           "read_run"]
 
 
 # ---- parameters ---------------------------------------------------------------------
@@ -346,14 +347,16 @@ class Experiment:
         return out
 
     def measure_packing(self, crack=None):
-        """measure_packing() of the present state (psi_6 order and local free area, as
-        summary.json has them for the packing at the start of fracture: open a run with
-        read_run(DIR, "checkpoint_end_relax.bin") for that one); crack: a flag per slot."""
+        """measure_packing() of the present state (psi_6 order, local free area, coordination
+        and rattlers, as summary.json has them for the packing at the start of fracture: open
+        a run with read_run(DIR, "checkpoint_end_relax.bin") for that one); crack: a flag per
+        slot. z_iso follows material.mu (frictional when > 0)."""
         p = self.particles(copy=True)
         b = self.box
         return measure_packing(p["x"], p["y"], p["radius"], p["group"], b[0], b[1], crack,
                                self.params["analysis.crystal_psi6"], self.params["analysis.large_hole"],
-                               self.params["analysis.g6_range"])
+                               self.params["analysis.g6_range"], self.params["material.mu"] > 0,
+                               self.params["analysis.rattler_contacts"])
 
 
 def read_run(run_dir, checkpoint="checkpoint_end_fracture.bin"):

@@ -6,7 +6,9 @@
 #include <stdexcept>
 
 #include "analysis/bond_order.hpp"
+#include "analysis/close_pairs.hpp"
 #include "analysis/local_free_area.hpp"
+#include "analysis/rigidity.hpp"
 
 namespace crumble {
 
@@ -47,6 +49,20 @@ void free_area_measure(const PackingInput& in, PackingReport& out) {
   out.fields.emplace_back("cell_area", in.t.area);
 }
 
+void rigidity_measure(const PackingInput& in, PackingReport& out) {
+  const auto contacts = overlapping_pairs(in.p.x, in.p.y, in.p.radius, in.p.xlo, in.p.xhi);
+  const CoordinationResult r =
+      coordination_statistics(in.p.x.size(), contacts, in.include, in.o.frictional, in.o.rattler_contacts);
+  out.scalars.emplace_back("isostatic_coordination", r.isostatic);
+  out.scalars.emplace_back("free_coordination", r.mean);
+  out.scalars.emplace_back("backbone_coordination", r.backbone);
+  out.scalars.emplace_back("coordination_excess", r.excess);
+  out.scalars.emplace_back("rattler_fraction", r.rattler_fraction);
+  std::vector<double> z(in.p.x.size(), 0.0);
+  for (const auto& [i, j] : contacts) z[i] += 1, z[j] += 1;
+  out.fields.emplace_back("contacts", std::move(z));
+}
+
 }  // namespace
 
 const std::vector<PackingMeasure>& packing_measures() {
@@ -58,6 +74,10 @@ const std::vector<PackingMeasure>& packing_measures() {
        {"local_free_area_mean", "local_free_area_sd", "large_hole_fraction", "crack_local_free_area_mean",
         "local_free_area_crack_rank_corr"},
        free_area_measure},
+      {"rigidity",
+       {"isostatic_coordination", "free_coordination", "backbone_coordination", "coordination_excess",
+        "rattler_fraction"},
+       rigidity_measure},
   };
   return m;
 }

@@ -21,6 +21,8 @@ struct PackingOptions {
   double crystal_psi6 = 0.7;  // analysis.crystal_psi6
   double large_hole = 0.2;    // analysis.large_hole
   double g6_range = 20.0;     // analysis.g6_range, in mean diameters
+  bool frictional = true;     // the fracture stage's mu > 0: z_iso = 3, else 4 (rigidity.hpp)
+  int rattler_contacts = 2;   // analysis.rattler_contacts
 };
 
 struct Packing {

@@ -1,4 +1,6 @@
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -34,6 +36,23 @@ std::vector<IdPair> contacts_with_layers_of(Engine& ref, const Particles& now) {
   std::vector<IdPair> out;
   for (const auto& [a, b] : ref.touching_pairs())
     if (!skip_pair(group_of_id[a], group_of_id[b])) out.emplace_back(a, b);
+  return out;
+}
+// The values (JSON text) of `keys` in the run's summary.json, those it has.
+std::vector<std::pair<std::string, std::string>> summary_values(const std::string& dir,
+                                                                const std::vector<std::string>& keys) {
+  std::ifstream in(fs::path(dir) / "summary.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& k : keys) {
+    const std::string tag = "\"" + k + "\": ";
+    const auto at = text.find(tag);
+    if (at == std::string::npos) continue;
+    const auto from = at + tag.size(), to = text.find_first_of(",\n}", from);
+    out.emplace_back(k, text.substr(from, to == std::string::npos ? std::string::npos : to - from));
+  }
   return out;
 }
 }  // namespace
@@ -101,6 +120,9 @@ int analyze_command(const std::string& dir, const std::vector<std::string>& sets
                "{:.2f}% of the free powders lost one",
                d.lost_contacts, d.formed_contacts, 100.0 * d.damaged_fraction());
     }
+    // The non-affine motion before the shear-force peak needs the positions at the peak,
+    // which only the running stage holds: kept from the run's summary.json.
+    x.carry_items(summary_values(dir, carried_motion_keys()));
     x.reanalyze();
     log.info("updated {}/summary.json and crack_map.png", dir);
   } catch (const std::exception& e) {

@@ -41,8 +41,9 @@ std::vector<ParamSpec> make_table() {
       integer("sample.seed", "-", "1", 0, 9.0e18, "random seed (radii, jitter)"),
       real("sample.spacing", "-", "1.1", 1.0, 10.0, "grid pitch over the largest possible diameter (> 1: no contacts)",
            true),
-      choice("sample.lattice", "\"hex\"", {"square", "hex"},
-             "initial grid: hexagonal (odd rows shifted half a pitch; docs/fidelity.md) or square; no contacts either way"),
+      choice("sample.lattice", "\"hex\"", {"square", "hex", "random"},
+             "initial grid: hexagonal (odd rows shifted half a pitch; docs/fidelity.md) or square; random: the "
+             "hexagonal grid's count and box, placed at random from sample.seed; no contacts in any"),
       real("sample.jitter", "-", "0.02", 0.0, 0.45, "random x,y offset, fraction of the pitch (breaks straight columns)"),
       real("boundary.layer", "-", "2.0", 0.0, 100.0, "black/gray layer thickness in mean diameters", true),
       flag("boundary.split_drive", "false", "diagnostic: both layers driven, black at -v/2 and gray at +v/2 (the same relative shear v; strain from the relative displacement)"),
@@ -113,6 +114,20 @@ std::vector<ParamSpec> make_table() {
            "(a touching hexagonal crystal: 0.093)"),
       real("analysis.g6_range", "diameters", "20.0", 1.0, 1e6,
            "g_6(r) and its decay length up to this distance, in mean diameters (at most half the width and height)"),
+      // the motion and rigidity of the fracture (analysis/nonaffine.hpp, analysis/rigidity.hpp)
+      real("analysis.d2min_cutoff", "diameters", "2.5", 1.0, 1e3,
+           "D2_min (Falk and Langer 1998): a powder's neighbours are those within this many mean diameters at the "
+           "window's start"),
+      real("analysis.d2min_threshold", "diameters^2", "0.01", 0.0, 1e6,
+           "rearranging powders: D2_min per neighbour above this many mean diameters squared"),
+      real("analysis.d2min_range", "diameters", "20.0", 1.0, 1e6,
+           "D2_min's spatial correlation and its decay length up to this distance (at most half the width and height)"),
+      real("analysis.modulus_strain", "-", "0.005", 0.0, 1.0,
+           "shear modulus: the slope of shear force per width against strain over this much strain from a stage's "
+           "start (timeseries.csv rows after its first)", true),
+      integer("analysis.rattler_contacts", "-", "2", 1, 100,
+              "rattler: a free powder with fewer contacts than this at the start of fracture (frictional discs are "
+              "held by two)"),
       // stages: a free flight of given duration
       real("stage.free.duration", "s", "", 0.0, inf, "duration of the free stage", true),
       // stage 1: compression under P_e (Fig. 2 (1)), by a piston wall or homogeneously

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "analysis/prefracture_damage.hpp"
+#include "analysis/rigidity.hpp"
 #include "analysis/run_analysis.hpp"
 #include "contact/pair_block.hpp"
 #include "io/binary_stream.hpp"
@@ -65,7 +66,36 @@ void truncate_rows_to(const std::string& path, std::uint64_t rows) {
 const std::string progress_header =
     "step,time,strain,shear_force,broken_contacts,crack_powders_before_cut,crack_powders,crack_clusters,"
     "fractal_dimension,fractal_fit_r2,fragments_min_cluster,largest_fragment_fraction,fractured,"
-    "crack_bottom_fraction,crack_top_fraction";
+    "crack_bottom_fraction,crack_top_fraction,d2min_mean,d2min_median,d2min_p95,rearranging_fraction,"
+    "d2min_corr_length";
+
+// The statistics of a D2_min window, in the order of their keys and columns.
+const char* const motion_stats[] = {"mean", "median", "p95", "rearranging", "corr_length"};
+const char* const motion_windows[] = {"relax", "prepeak", "fracture"};
+std::vector<double> motion_values(const NonaffineResult& r) {
+  return {r.mean, r.median, r.p95, r.rearranging, r.correlation_length};
+}
+
+// Rows of timeseries.csv of the first run of rows of stage `type`: (strain, shear force).
+std::vector<std::pair<double, double>> stage_shear_rows(const std::string& path, const std::string& type) {
+  std::ifstream in(path);
+  std::string line;
+  std::vector<std::pair<double, double>> out;
+  if (!std::getline(in, line)) return out;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::size_t a = 0;
+    for (std::size_t b; (b = line.find(',', a)) != std::string::npos; a = b + 1) f.push_back(line.substr(a, b - a));
+    f.push_back(line.substr(a));
+    if (f.size() < 8) continue;
+    if (f[2] != type) {
+      if (!out.empty()) break;
+      continue;
+    }
+    out.emplace_back(std::stod(f[3]), std::stod(f[7]));  // strain, shear_force
+  }
+  return out;
+}
 
 void put_state(BinaryWriter& w, const ExperimentState& s) {
   w.put(s.stage);
@@ -158,7 +188,8 @@ Experiment::Experiment(const ParamSet& ps, std::string out_dir, Log& log) : Expe
     dt_reason = choose_time_step(e_, ps);
     log_.info("sample: {} x {} powders on a {} grid, a0 = {:g} m, Delta = {:g}% (truncated at {:g} sigma), pitch {:.4g} "
               "m, seed {}",
-              s.nx, s.ny, s.hex ? "hexagonal" : "square", s.a0, s.delta, s.truncation, smp.pitch, s.seed);
+              s.nx, s.ny, s.random ? "random (the hexagonal grid's box)" : s.hex ? "hexagonal" : "square",
+              s.a0, s.delta, s.truncation, smp.pitch, s.seed);
   } else {
     dt_reason = setup_file_case(e_, ps);
   }
@@ -260,6 +291,7 @@ void Experiment::begin_stage(const StageConfig& sc) {
   e_.set_contact(stage_contact(sc));
   stage_ = make_stage(sc.type);
   if (stage_->analyze_at_end()) start_packing_.emplace(e_.p, e_.box);  // the packing the stage starts from
+  if (sc.type == "relax") relax_start_.take(e_.p, e_.box.lx());  // the non-affine motion's relaxation window
   auto x = context();
   stage_->begin(x, sc);
   if (stage_->analyze_at_end() && !st_.formed.empty()) record_prefracture_damage();
@@ -389,6 +421,7 @@ void Experiment::analyze_and_record() {
             a.broken_contacts, a.initial_contacts, a.cracks.n_kept, a.cracks.cluster_sizes.size(), a.min_cluster,
             a.has_fractal ? fmt::format("{:.3f}", a.boxes.fractal_dimension) : "n/a",
             a.has_fractal ? fmt::format(" (R^2 {:.4f})", a.boxes.r2) : "");
+  record_motion();
   const auto m = measure_start_packing(a);
   for (const auto& k : packing_keys()) analysis_items_.emplace_back(k, m ? json_num(m->value(k)) : "null");
   if (!m) return;
@@ -399,24 +432,34 @@ void Experiment::analyze_and_record() {
       m->value("psi6_global"), m->value("psi6_local"), m->value("crystalline_fraction"), m->value("g6_decay_length"),
       m->value("local_free_area_mean"), m->value("local_free_area_sd"), m->value("large_hole_fraction"),
       m->value("crack_local_free_area_mean"), m->value("local_free_area_crack_rank_corr"));
+  log_.info("rigidity at the start of fracture: {:.3f} contacts per free powder, {:.3f} without the rattlers "
+            "(fewer than {} contacts, {:.3f} of them), z_iso = {:g} ({}), excess {:.3f}",
+            m->value("free_coordination"), m->value("backbone_coordination"), ps_.integer("analysis.rattler_contacts"),
+            m->value("rattler_fraction"), m->value("isostatic_coordination"),
+            m->value("isostatic_coordination") < 3.5 ? "frictional discs, d + 1" : "frictionless discs, 2 d",
+            m->value("coordination_excess"));
+}
+
+std::optional<std::pair<Particles, Box>> Experiment::start_state(std::string* name) const {
+  if (start_packing_) return start_packing_;
+  // The end checkpoint of the stage before the analysed one holds that state.
+  name->clear();
+  for (std::size_t k = 1; k < ps_.stages.size() && name->empty(); ++k)
+    if (make_stage(ps_.stages[k].type)->analyze_at_end()) *name = "checkpoint_end_" + ps_.stages[k - 1].type + ".bin";
+  if (name->empty() || !fs::exists(fs::path(out_) / *name)) return std::nullopt;
+  Log quiet;
+  quiet.quiet = true;
+  const Experiment before = load(ps_, out_, *name, quiet);
+  return std::make_pair(before.e_.p, before.e_.box);
 }
 
 std::optional<PackingReport> Experiment::measure_start_packing(const RunAnalysis& a) const {
-  std::optional<std::pair<Particles, Box>> start = start_packing_;
+  std::string name;
+  const auto start = start_state(&name);
   if (!start) {
-    // The end checkpoint of the stage before the analysed one holds that packing.
-    std::string name;
-    for (std::size_t k = 1; k < ps_.stages.size() && name.empty(); ++k)
-      if (make_stage(ps_.stages[k].type)->analyze_at_end()) name = "checkpoint_end_" + ps_.stages[k - 1].type + ".bin";
-    if (name.empty() || !fs::exists(fs::path(out_) / name)) {
-      log_.info("packing measures: no state at the start of fracture ({} not in {}); their keys are null",
-                name.empty() ? "no stage before it" : name, out_);
-      return std::nullopt;
-    }
-    Log quiet;
-    quiet.quiet = true;
-    const Experiment before = load(ps_, out_, name, quiet);
-    start.emplace(before.e_.p, before.e_.box);
+    log_.info("packing measures: no state at the start of fracture ({} not in {}); their keys are null",
+              name.empty() ? "no stage before it" : name, out_);
+    return std::nullopt;
   }
   std::vector<std::uint8_t> crack_by_id(e_.p.size(), 0);
   for (std::size_t i = 0; i < e_.p.size(); ++i) crack_by_id[static_cast<std::size_t>(e_.p.id[i])] = a.cracks.kept[i];
@@ -424,7 +467,134 @@ std::optional<PackingReport> Experiment::measure_start_packing(const RunAnalysis
   o.crystal_psi6 = ps_.real("analysis.crystal_psi6");
   o.large_hole = ps_.real("analysis.large_hole");
   o.g6_range = ps_.real("analysis.g6_range");
+  o.rattler_contacts = static_cast<int>(ps_.integer("analysis.rattler_contacts"));
+  o.frictional = true;  // z_iso of the analysed stage's friction (analysis/rigidity.hpp)
+  for (const auto& sc : ps_.stages)
+    if (make_stage(sc.type)->analyze_at_end()) o.frictional = stage_contact(sc).mu > 0;
   return measure_packing(start->first, start->second, crack_by_id, o);
+}
+
+std::vector<std::string> motion_keys() {
+  std::vector<std::string> k;
+  for (const char* w : motion_windows)
+    for (const char* s : motion_stats) k.push_back(fmt::format("d2min_{}_{}", w, s));
+  k.push_back("shear_modulus_relax");
+  k.push_back("shear_modulus_fracture");
+  return k;
+}
+
+std::vector<std::string> carried_motion_keys() {
+  std::vector<std::string> k;
+  for (const char* s : motion_stats) k.push_back(fmt::format("d2min_prepeak_{}", s));
+  k.push_back("shear_modulus_fracture");
+  return k;
+}
+
+NonaffineResult Experiment::motion_between(const PositionsById& from, const Particles& to, const Box& box) const {
+  PositionsById now;
+  now.take(to, box.lx());
+  if (from.x.size() != now.x.size()) throw std::runtime_error("non-affine motion: the two states differ in powders");
+  std::vector<double> radius(to.size());
+  std::vector<std::uint8_t> free(to.size());
+  for (std::size_t i = 0; i < to.size(); ++i) {
+    const auto k = static_cast<std::size_t>(to.id[i]);
+    radius[k] = to.radius[i];
+    free[k] = to.group_of(i) == Group::Free ? 1 : 0;
+  }
+  NonaffineOptions o;
+  o.cutoff = ps_.real("analysis.d2min_cutoff");
+  o.threshold = ps_.real("analysis.d2min_threshold");
+  o.range = ps_.real("analysis.d2min_range");
+  return nonaffine_motion({from.x, from.y, now.x, now.y, radius, free, box.xlo, from.lx, now.lx}, o);
+}
+
+void Experiment::record_motion() {
+  std::vector<std::pair<std::string, double>> v;  // NaN: null
+  auto add = [&](const char* window, const std::optional<NonaffineResult>& r) {
+    const std::vector<double> vals = r ? motion_values(*r) : std::vector<double>(5, NAN);
+    for (std::size_t k = 0; k < vals.size(); ++k)
+      v.emplace_back(fmt::format("d2min_{}_{}", window, motion_stats[k]), vals[k]);
+  };
+  // The analysed stage and the one before it (the relaxation in the paper's protocol).
+  std::size_t k = 0;
+  while (k < ps_.stages.size() && !make_stage(ps_.stages[k].type)->analyze_at_end()) ++k;
+  Log quiet;
+  quiet.quiet = true;
+  auto state_in = [&](const std::string& name) -> std::optional<Experiment> {
+    if (!fs::exists(fs::path(out_) / name)) return std::nullopt;
+    return load(ps_, out_, name, quiet);
+  };
+  // The relaxation as one window, from its start (in memory, or the end checkpoint of
+  // the stage before it) to its end (the analysed stage's start).
+  std::string name;
+  const auto start = start_state(&name);
+  std::optional<NonaffineResult> relax;
+  if (start && k >= 1 && k < ps_.stages.size() && ps_.stages[k - 1].type == "relax") {
+    PositionsById at_start = relax_start_;
+    if (at_start.empty() && k >= 2)
+      if (const auto a = state_in("checkpoint_end_" + ps_.stages[k - 2].type + ".bin"))
+        at_start.take(a->e_.p, a->e_.box.lx());
+    if (!at_start.empty()) relax = motion_between(at_start, start->first, start->second);
+  }
+  add("relax", relax);
+  PositionsById from;
+  if (start) from.take(start->first, start->second.lx());
+  // Before the shear-force peak (the solid's response): the stage's positions at the peak.
+  const PositionsById* peak = stage_ ? stage_->at_peak() : nullptr;
+  std::optional<NonaffineResult> prepeak;
+  if (start && peak && !peak->empty()) {
+    Particles at = e_.p;  // the powders by slot, moved to where they were at the peak
+    for (std::size_t i = 0; i < at.size(); ++i) {
+      at.x[i] = peak->x[static_cast<std::size_t>(at.id[i])];
+      at.y[i] = peak->y[static_cast<std::size_t>(at.id[i])];
+    }
+    Box b = e_.box;
+    b.xhi = b.xlo + peak->lx;
+    prepeak = motion_between(from, at, b);
+  }
+  add("prepeak", prepeak);
+  std::optional<NonaffineResult> whole;
+  if (start) whole = motion_between(from, e_.p, e_.box);
+  add("fracture", whole);
+  // The shear moduli: the initial slope of the shear force per width against strain,
+  // without the stage's first row (the state before the gray layer's velocity steps up,
+  // which adds a viscous jump at once).
+  const std::string ts = (fs::path(out_) / "timeseries.csv").string();
+  const auto rows = stage_shear_rows(ts, "relax");
+  std::vector<double> strain, stress;
+  for (std::size_t r = 1; r < rows.size(); ++r)
+    strain.push_back(rows[r].first), stress.push_back(rows[r].second / e_.box.lx());
+  v.emplace_back("shear_modulus_relax", initial_modulus(strain, stress, ps_.real("analysis.modulus_strain")).modulus);
+  // The fracture's from every step of the running stage (the force on gray oscillates from
+  // step to step, more than timeseries.csv's rows resolve).
+  v.emplace_back("shear_modulus_fracture", stage_ ? stage_->shear_modulus() : double(NAN));
+  const auto carried_keys = carried_motion_keys();
+  const bool carry = !stage_;  // crumble analyze: the stage, its positions at the peak and its sums are gone
+  for (const auto& [key, val] : v) {
+    std::string text = json_num(val);
+    if (carry && std::find(carried_keys.begin(), carried_keys.end(), key) != carried_keys.end()) {
+      text = "null";
+      for (const auto& [ck, cv] : carried_)
+        if (ck == key) text = cv;
+    }
+    analysis_items_.emplace_back(key, text);
+  }
+  auto val = [&](const std::string& key) {
+    for (const auto& [kk, vv] : v)
+      if (kk == key) return vv;
+    return double(NAN);
+  };
+  log_.info("non-affine motion (D2_min, Falk and Langer 1998, neighbours within {:g} diameters, rearranging above {:g} "
+            "diameters^2): relaxation mean {:.3g}, {:.3f} rearranging, correlation length {:.3g}; before the peak "
+            "{}; the fracture mean {:.3g}, {:.3f} rearranging, correlation length {:.3g} diameters; shear modulus "
+            "{:.4g} N/m (relaxation), {:.4g} N/m (fracture) over strain {:g}",
+            ps_.real("analysis.d2min_cutoff"), ps_.real("analysis.d2min_threshold"), val("d2min_relax_mean"),
+            val("d2min_relax_rearranging"), val("d2min_relax_corr_length"),
+            carry ? std::string("(kept from summary.json)")
+                  : fmt::format("mean {:.3g}, {:.3f} rearranging, correlation length {:.3g}", val("d2min_prepeak_mean"),
+                                val("d2min_prepeak_rearranging"), val("d2min_prepeak_corr_length")),
+            val("d2min_fracture_mean"), val("d2min_fracture_rearranging"), val("d2min_fracture_corr_length"),
+            val("shear_modulus_relax"), val("shear_modulus_fracture"), ps_.real("analysis.modulus_strain"));
 }
 
 void Experiment::progress_row() {
@@ -442,13 +612,24 @@ void Experiment::progress_row() {
   // The share of the kept crack powders in the lowest and highest tenth of the height
   // (summary.json's crack_bottom_fraction / crack_top_fraction); empty without cracks.
   const bool prof = !a.height_profile.empty();
-  f << fmt::format("{},{:.10g},{:.8g},{:.8g},{},{},{},{},{},{},{},{:.6g},{},{},{}\n", e_.step_count, e_.time, strain,
+  // The non-affine motion since the last row (analysis/nonaffine.hpp); empty in the first.
+  std::string motion = ",,,,";
+  if (PositionsById* ref = stage_ ? stage_->window_start() : nullptr) {
+    if (!ref->empty()) {
+      const auto vals = motion_values(motion_between(*ref, e_.p, e_.box));
+      motion.clear();
+      for (std::size_t k = 0; k < vals.size(); ++k)
+        motion += (k ? "," : "") + (std::isfinite(vals[k]) ? fmt::format("{:.6g}", vals[k]) : std::string());
+    }
+    ref->take(e_.p, e_.box.lx());
+  }
+  f << fmt::format("{},{:.10g},{:.8g},{:.8g},{},{},{},{},{},{},{},{:.6g},{},{},{},{}\n", e_.step_count, e_.time, strain,
                    -e_.rigid.fx, a.broken_contacts, a.cracks.n_crack, a.cracks.n_kept, a.cracks.cluster_sizes.size(),
                    a.has_fractal ? fmt::format("{:.6g}", a.boxes.fractal_dimension) : "",
                    a.has_fractal ? fmt::format("{:.6g}", a.boxes.r2) : "", a.fragments.count(a.min_cluster),
                    a.largest_fragment_fraction(), st_.fractured_strain >= 0 ? 1 : 0,
                    prof ? fmt::format("{:.6g}", a.height_profile.front()) : "",
-                   prof ? fmt::format("{:.6g}", a.height_profile.back()) : "");
+                   prof ? fmt::format("{:.6g}", a.height_profile.back()) : "", motion);
   f.flush();
   if (!f) throw std::runtime_error(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
   ++progress_rows_;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/parameters.hpp"
+#include "analysis/nonaffine.hpp"
 #include "analysis/packing_measures.hpp"
 #include "analysis/prefracture_damage.hpp"
 #include "analysis/run_analysis.hpp"
@@ -16,6 +17,15 @@
 #include "protocol/stage.hpp"
 
 namespace crumble {
+
+// summary.json's keys of the motion and rigidity of the analysed stage: D2_min over the
+// relaxation, before the shear-force peak and over the fracture (d2min_W_mean, _median,
+// _p95, _rearranging, _corr_length), and the shear moduli of both stages' starts.
+std::vector<std::string> motion_keys();
+// The keys of those that `crumble analyze` cannot recompute (the positions at the peak
+// and the fracture modulus's sums live in the running stage only): it carries them over
+// from the run's summary.json.
+std::vector<std::string> carried_motion_keys();
 
 class Experiment {
  public:
@@ -40,6 +50,9 @@ class Experiment {
   // Sets the damage before the fracture (summary.json's prefracture_*), e.g. computed by
   // `crumble analyze` from the compression's and the relaxation's end checkpoints.
   void set_prefracture_damage(const PrefractureDamage& d);
+  // summary.json values (JSON text) kept by reanalyze() for the keys it cannot recompute
+  // (carried_motion_keys()).
+  void carry_items(std::vector<std::pair<std::string, std::string>> items) { carried_ = std::move(items); }
   // Runs the remaining stages, or at most max_steps steps of them (>= 0), after which a
   // later call goes on exactly where this one stopped. Returns 0, or 1 after a blow-up
   // (message logged), or 128 + signal after a stop request (core/stop_request.hpp): the
@@ -79,6 +92,13 @@ class Experiment {
   // analysed (fracture) stage, with the crack powders of `a`; nullopt when that state is
   // neither in memory nor in the run directory (the end checkpoint of the stage before).
   std::optional<PackingReport> measure_start_packing(const RunAnalysis& a) const;
+  // The state at the start of the analysed stage: in memory, or the end checkpoint of the
+  // stage before it (nullopt when neither); `name` gets that checkpoint's name.
+  std::optional<std::pair<Particles, Box>> start_state(std::string* name) const;
+  // D2_min (analysis/nonaffine.hpp) from `from` to `to` (the same powders by id).
+  NonaffineResult motion_between(const PositionsById& from, const Particles& to, const Box& box) const;
+  // The motion and rigidity keys (motion_keys()) into analysis_items_, and their log line.
+  void record_motion();
 
   const ParamSet& ps_;
   std::string out_;
@@ -88,9 +108,11 @@ class Experiment {
   std::unique_ptr<Stage> stage_;  // the current stage, while one runs
   std::vector<std::pair<double, std::string>> pvd_;  // (time, file) of snapshots
   std::vector<std::pair<std::string, std::string>> analysis_items_;
+  std::vector<std::pair<std::string, std::string>> carried_;  // carry_items()
   // The powders when the analysed stage began in this session (not in checkpoints: a
   // resumed run reads them from the previous stage's end checkpoint instead).
   std::optional<std::pair<Particles, Box>> start_packing_;
+  PositionsById relax_start_;  // the powders when a relaxation began in this session (else its checkpoint)
   bool announced_ = false;  // time step and size logged by this session's first run()
   std::uint64_t ts_rows_ = 0;  // rows written to timeseries.csv (kept in checkpoints)
   std::uint64_t progress_rows_ = 0;  // ... and to fracture_progress.csv

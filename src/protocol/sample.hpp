@@ -1,7 +1,8 @@
 #pragma once
 // The paper's initial sample (section 3): nx x ny powders on a grid, no two touching,
 // radii Gaussian with mean a0 and sigma = Delta a0 / 100, truncated. The grid is square,
-// or hexagonal (odd rows shifted by half a pitch, rows sqrt(3)/2 pitch apart).
+// or hexagonal (odd rows shifted by half a pitch, rows sqrt(3)/2 pitch apart), or the
+// powders of the hexagonal grid placed at random in its box, reproducible from the seed.
 #include <cstdint>
 
 #include "core/box.hpp"
@@ -18,6 +19,7 @@ struct SampleSpec {
   double spacing = 1.1;     // pitch / largest possible diameter
   double jitter = 0.02;     // offset / pitch
   bool hex = false;         // hexagonal grid instead of square
+  bool random = false;      // the hexagonal grid's count and box, the powders at random (hex set too)
   double rho = 2.48e3;
 };
 

@@ -35,7 +35,8 @@ SampleSpec sample_spec(const ParamSet& ps) {
   s.seed = static_cast<std::uint64_t>(ps.integer("sample.seed"));
   s.spacing = ps.real("sample.spacing");
   s.jitter = ps.real("sample.jitter");
-  s.hex = ps.text("sample.lattice") == "hex";
+  s.random = ps.text("sample.lattice") == "random";
+  s.hex = ps.text("sample.lattice") == "hex" || s.random;
   s.rho = ps.real("material.rho");
   return s;
 }

@@ -4,6 +4,7 @@
 // is one file in protocol/stages/ and one line in stage_registry.cpp; its parameters
 // are the "stage.TYPE.*" keys of the parameter table.
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -26,6 +27,15 @@ struct StageRecord {
   double wall_seconds = 0.0;
   std::string end_reason;
   std::int64_t rebuilds = -1;  // neighbour-list rebuilds in the stage (-1: not recorded, checkpoints before format 4)
+};
+
+// The powders' positions by id: a reference state of the non-affine motion
+// (analysis/nonaffine.hpp), with the periodic width then.
+struct PositionsById {
+  std::vector<double> x, y;
+  double lx = 0.0;
+  bool empty() const { return x.empty(); }
+  void take(const Particles& p, double width);
 };
 
 // What the stages share and a resumed run needs besides the engine and the stage's own state.
@@ -94,6 +104,12 @@ class Stage {
   virtual bool analyze_at_end() const { return false; }
   // ... and every this many steps of the stage (0: never), rows of fracture_progress.csv.
   virtual std::int64_t analyze_every(const StageContext&, const StageConfig&) const { return 0; }
+  // The positions the next progress row's non-affine motion starts from (fracture: the
+  // last row's), and those at the shear-force peak; nullptr when the stage keeps none.
+  virtual PositionsById* window_start() { return nullptr; }
+  virtual const PositionsById* at_peak() const { return nullptr; }
+  // The shear modulus of the stage's start measured live (fracture), NaN if none.
+  virtual double shear_modulus() const { return std::numeric_limits<double>::quiet_NaN(); }
   virtual void save(BinaryWriter&) const {}
   virtual void load(BinaryReader&, std::uint32_t /*checkpoint format version*/) {}
 };

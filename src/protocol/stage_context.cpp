@@ -9,6 +9,18 @@
 
 namespace crumble {
 
+void PositionsById::take(const Particles& p, double width) {
+  x.assign(p.size(), 0.0);
+  y.assign(p.size(), 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto k = static_cast<std::size_t>(p.id[i]);
+    if (k >= p.size()) throw std::invalid_argument("PositionsById: powder ids must be 0 .. n - 1");
+    x[k] = p.x[i];
+    y[k] = p.y[i];
+  }
+  lx = width;
+}
+
 double StageContext::mean_diameter() const {
   return 2.0 * std::accumulate(e.p.radius.begin(), e.p.radius.end(), 0.0) / static_cast<double>(e.p.size());
 }

@@ -26,6 +26,7 @@
 #include "analysis/packing_measures.hpp"
 #include "core/parameters.hpp"
 #include "core/stop_request.hpp"
+#include "protocol/experiment.hpp"
 
 extern char** environ;
 
@@ -233,9 +234,12 @@ std::vector<std::string> write_sweep_tables(const SweepPlan& plan) {
                                          "saturated_at_strain", "crack_bottom_fraction", "crack_top_fraction",
                                          "prefracture_lost_contacts", "prefracture_damaged_fraction",
                                          "wall_seconds"};
-  // The packing measures (analysis/packing_measures.cpp, one registry line each) before wall_seconds.
+  // The packing measures (analysis/packing_measures.cpp, one registry line each) and the
+  // motion and rigidity keys (protocol/experiment.hpp motion_keys) before wall_seconds.
   const auto packing = packing_keys();
   keys.insert(keys.end() - 1, packing.begin(), packing.end());
+  const auto motion = motion_keys();
+  keys.insert(keys.end() - 1, motion.begin(), motion.end());
   std::ofstream csv(fs::path(plan.out) / "sweep.csv");
   csv << "chi,delta,seed,run_dir,status";
   for (const auto& k : keys) csv << "," << k;
@@ -247,7 +251,8 @@ std::vector<std::string> write_sweep_tables(const SweepPlan& plan) {
                                               "crack_bottom_fraction", "crack_top_fraction",
                                               "prefracture_damaged_fraction"};
   for (const auto& k : packing)
-    if (k != "order_powders") stat_keys.push_back(k);
+    if (k != "order_powders" && k != "isostatic_coordination") stat_keys.push_back(k);
+  stat_keys.insert(stat_keys.end(), motion.begin(), motion.end());
   std::map<std::pair<double, double>, std::map<std::string, std::vector<double>>> vals;
   std::vector<std::string> failed;
   for (const auto& pt : plan.points) {

@@ -24,14 +24,19 @@ double skin_of(const ParamSet& ps, const Particles& p) {
 // lies inside the box (section 3: "no two touching").
 void check_grid(const ParamSet& ps) {
   const SampleSpec s = sample_spec(ps);
-  if (s.jitter > 0.999 * max_jitter(s))
+  if (!s.random && s.jitter > 0.999 * max_jitter(s))
     throw ConfigError(fmt::format(
         "{}sample.jitter = {:g} is more than the gap between the grid's powders allows: with sample.spacing = {:g} "
         "on the {} grid the offset must stay below {} (1 - 1/spacing) = {:.4g} of the pitch, or neighbours could "
         "overlap (the sample would silently use less); lower sample.jitter or raise sample.spacing",
         ps.where("sample.jitter"), s.jitter, s.spacing, s.hex ? "hexagonal" : "square",
         s.hex ? "1/(1 + sqrt 3)" : "0.5", 0.999 * max_jitter(s)));
-  const Sample smp = make_sample(s);
+  Sample smp;
+  try {
+    smp = make_sample(s);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(fmt::format("{}{}", ps.where("sample.lattice"), e.what()));
+  }
   PlacementRules r;
   r.max_overlap = 0.0;
   r.closed_y = true;
@@ -43,7 +48,7 @@ void check_grid(const ParamSet& ps) {
   };
   r.hint = fmt::format("the sample.* parameters (spacing = {:g}, jitter = {:g}, lattice = {}, delta = {:g}, "
                        "truncation = {:g}) give an impossible start: raise sample.spacing or lower sample.jitter",
-                       s.spacing, s.jitter, s.hex ? "hex" : "square", s.delta, s.truncation);
+                       s.spacing, s.jitter, ps.text("sample.lattice"), s.delta, s.truncation);
   check_placement(smp.p, smp.box, r);
 }
 

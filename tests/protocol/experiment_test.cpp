@@ -380,6 +380,24 @@ TEST(Experiment, FractureProgressRowsEveryStrainStepLastOneIsTheSummary) {
   }
   EXPECT_NEAR(crumble::test::json_number(summary, "crack_bottom_fraction"), std::stod(t.rows.back()[cbot]), 1e-5);
   EXPECT_NEAR(crumble::test::json_number(summary, "crack_top_fraction"), std::stod(t.rows.back()[ctop]), 1e-5);
+  // The non-affine motion since the row before: none in the first row, then a median of
+  // D2_min >= 0 and below its 95th percentile, a share in [0, 1].
+  const auto cm = t.col("d2min_mean"), cmed = t.col("d2min_median"), cp = t.col("d2min_p95"),
+             cr = t.col("rearranging_fraction");
+  EXPECT_EQ(t.rows[0][cm], "");
+  for (std::size_t k = 1; k < t.rows.size(); ++k) {
+    ASSERT_NE(t.rows[k][cm], "") << k;
+    EXPECT_GE(std::stod(t.rows[k][cmed]), 0.0);
+    EXPECT_LE(std::stod(t.rows[k][cmed]), std::stod(t.rows[k][cp]));
+    EXPECT_GE(std::stod(t.rows[k][cr]), 0.0);
+    EXPECT_LE(std::stod(t.rows[k][cr]), 1.0);
+  }
+  // The summary's windows: the relaxation, before the peak and the whole fracture.
+  for (const char* w : {"relax", "prepeak", "fracture"}) {
+    const std::string key = std::string("d2min_") + w + "_median";
+    EXPECT_GE(crumble::test::json_number(summary, key), 0.0) << key;
+  }
+  EXPECT_EQ(crumble::test::json_number(summary, "isostatic_coordination"), 3.0);  // mu = 0.1: frictional
 }
 
 // stage.fracture.end: "drop" stops when the drop criterion holds; "strain" runs on to

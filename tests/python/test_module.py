@@ -186,7 +186,8 @@ def test_packing_measures_on_arrays_give_summary_json(tiny_run):
     m = e.measure_packing(crack=crack_by_id[p["id"]])
     for k in ("psi6_global", "psi6_local", "crystalline_fraction", "g6_decay_length", "order_powders",
               "local_free_area_mean", "local_free_area_sd", "large_hole_fraction", "crack_local_free_area_mean",
-              "local_free_area_crack_rank_corr"):
+              "local_free_area_crack_rank_corr", "isostatic_coordination", "free_coordination",
+              "backbone_coordination", "coordination_excess", "rattler_fraction"):
         assert k in s, k
         assert (m[k] is None and s[k] is None) or m[k] == pytest.approx(s[k], rel=1e-12), k
     assert len(m["fields"]["psi6"]) == 144
@@ -199,6 +200,34 @@ def test_packing_measures_on_arrays_give_summary_json(tiny_run):
     assert h["local_free_area_mean"] == pytest.approx(1 - np.pi / (2 * np.sqrt(3)), abs=1e-12)
     assert h["crack_local_free_area_mean"] is None
     assert h["order_powders"] == 60  # the top and bottom rows' cells touch the bounds
+
+
+def test_nonaffine_motion_and_modulus_on_arrays(tiny_run):
+    # The whole fracture's D2_min from the relaxation's end to the fracture's end (by id):
+    # the numbers of summary.json.
+    s = json.loads((tiny_run / "summary.json").read_text())
+    a = crumble.read_run(tiny_run, "checkpoint_end_relax.bin").particles(copy=True)
+    b = crumble.read_run(tiny_run)
+    pb = b.particles(copy=True)
+    oa, ob = np.argsort(a["id"]), np.argsort(pb["id"])
+    lx = b.box[1] - b.box[0]
+    m = crumble.nonaffine_motion(a["x"][oa], a["y"][oa], pb["x"][ob], pb["y"][ob], pb["radius"][ob],
+                                 (pb["group"][ob] == 0).astype(np.uint8), b.box[0], lx, lx)
+    for k in ("mean", "median", "p95", "rearranging", "corr_length"):
+        v = s["d2min_fracture_" + k]
+        assert (m[k] is None and v is None) or m[k] == pytest.approx(v, rel=1e-12), k
+    # A hexagonal crystal under simple shear: no non-affine motion.
+    i, j = np.meshgrid(np.arange(12), np.arange(8))
+    x = (i + 0.5 * (j % 2)).ravel().astype(float)
+    y = (np.sqrt(3) / 2 * j).ravel()
+    x1 = np.mod(x + 0.1 * y, 12.0)
+    h = crumble.nonaffine_motion(x, y, x1, y, np.full(96, 0.5), np.ones(96, dtype=np.uint8), 0.0, 12.0, 12.0)
+    assert h["powders"] == 96 and h["mean"] < 1e-24 and h["rearranging"] == 0.0
+    # A line of slope 4e5 over the first 0.005 of strain, then flat.
+    g = np.linspace(0, 0.01, 101)
+    f = np.where(g <= 0.005 + 1e-12, 4e5 * g, 2e3)
+    fit = crumble.initial_modulus(g, f, 0.005 + 1e-12)
+    assert fit["points"] == 51 and fit["modulus"] == pytest.approx(4e5, rel=1e-9)
 
 
 def test_box_count_equals_crumble_boxcount(tmp_path):

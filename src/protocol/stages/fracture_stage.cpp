@@ -2,6 +2,7 @@
 // fractured (the shear force drops) or its cracks saturate, the black layer fixed.
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -32,6 +33,8 @@ void FractureStage::begin(StageContext& x, const StageConfig& sc) {
   win_n_ = 0;
   below_since_ = -1.0;
   counts_.clear();
+  window_ = at_peak_ = PositionsById{};
+  modulus_ = SlopeSums{};
   x.st.peak_strain = x.st.fractured_strain = x.st.saturated_strain = -1.0;
   x.st.stage_total = static_cast<std::int64_t>(std::llround(strain_steps(x, sc, "max_strain")));
   const std::string end = sc.text("end");
@@ -64,6 +67,8 @@ void FractureStage::after_step(StageContext& x, const StageConfig& sc) {
   if (x.st.stage_step % steps_per(x, sc, sc.real("saturation_every")) == 0) count_cracks(x, sc);
   // The sample resists the gray layer's motion: shear force = -f_x on gray.
   win_sum_ += -x.e.rigid.fx;
+  // The shear modulus: every step's stress (force per width) over the first part of the strain.
+  if (x.strain() <= x.ps.real("analysis.modulus_strain")) modulus_.add(x.strain(), -x.e.rigid.fx / x.e.box.lx());
   if (++win_n_ < sc.integer("window")) return;
   const double mean = win_sum_ / static_cast<double>(win_n_);
   win_sum_ = 0.0;
@@ -71,6 +76,7 @@ void FractureStage::after_step(StageContext& x, const StageConfig& sc) {
   if (mean > peak_) {
     peak_ = mean;
     x.st.peak_strain = x.strain();
+    at_peak_.take(x.e.p, x.e.box.lx());  // the end of the pre-peak window of the non-affine motion
   }
   if (peak_ > 0 && mean < sc.real("drop_fraction") * peak_) {
     if (below_since_ < 0) below_since_ = x.strain();
@@ -135,6 +141,12 @@ void FractureStage::save(BinaryWriter& w) const {
   w.put_vec(counts_);
   w.put(saturated_growth_);
   w.put(p_from_);
+  for (const PositionsById* q : {&window_, &at_peak_}) {
+    w.put_vec(q->x);
+    w.put_vec(q->y);
+    w.put(q->lx);
+  }
+  for (const double v : {modulus_.n, modulus_.sx, modulus_.sy, modulus_.sxx, modulus_.sxy}) w.put(v);
 }
 
 void FractureStage::load(BinaryReader& r, std::uint32_t version) {
@@ -149,6 +161,17 @@ void FractureStage::load(BinaryReader& r, std::uint32_t version) {
     saturated_growth_ = r.get<double>();
   }
   p_from_ = version >= 5 ? r.get<double>() : 0.0;  // format 4 had no pressure ramp
+  window_ = at_peak_ = PositionsById{};  // before format 6: the motion's windows start anew
+  if (version >= 6)
+    for (PositionsById* q : {&window_, &at_peak_}) {
+      r.get_vec(q->x);
+      r.get_vec(q->y);
+      q->lx = r.get<double>();
+      if (q->x.size() != q->y.size()) throw std::runtime_error("inconsistent content: reference positions");
+    }
+  modulus_ = SlopeSums{};
+  if (version >= 6)
+    for (double* v : {&modulus_.n, &modulus_.sx, &modulus_.sy, &modulus_.sxx, &modulus_.sxy}) *v = r.get<double>();
 }
 
 }  // namespace crumble

@@ -2,6 +2,7 @@
 // The stage types of the registry (protocol/stage_registry.cpp).
 #include <vector>
 
+#include "analysis/rigidity.hpp"
 #include "protocol/stage.hpp"
 #include "protocol/stages/compress_modes.hpp"
 
@@ -93,10 +94,15 @@ class FractureStage : public Stage {
   // Fractured or saturated before max_strain, unless the end is the strain alone.
   bool ends_before_total(const StageConfig& sc) const override { return sc.text("end") != "strain"; }
   std::int64_t analyze_every(const StageContext& x, const StageConfig& sc) const override;
+  PositionsById* window_start() override { return &window_; }
+  const PositionsById* at_peak() const override { return &at_peak_; }
+  double shear_modulus() const override { return modulus_.slope(); }
   void save(BinaryWriter& w) const override;
   void load(BinaryReader& r, std::uint32_t version) override;
 
  private:
+  PositionsById window_, at_peak_;  // the last progress row's positions; those at the peak
+  SlopeSums modulus_;  // shear force per width against strain, every step up to analysis.modulus_strain
   double peak_ = 0.0, win_sum_ = 0.0;  // peak of the windowed shear force; running window sum [N]
   std::int64_t win_n_ = 0;
   double below_since_ = -1.0;          // strain at which the shear force fell below the drop level
