@@ -23,7 +23,8 @@ import numpy as np
 from . import _crumble
 from ._crumble import ConfigError, __version__  # noqa: F401
 from ._crumble import (box_count as _box_count, coordination_numbers, fit_breakpoint,  # noqa: F401
-                       fit_line, free_area_fraction, kink_or_smooth, measure_packing, parameter_table)
+                       fit_line, free_area_fraction, initial_modulus, kink_or_smooth, measure_packing,
+                       nonaffine_motion, parameter_table)
 
 __all__ = ["ConfigError", "Params", "load", "from_dict", "Experiment", "box_count", "find_cracks",
            "find_fragments", "free_area_fraction", "coordination_numbers", "fit_breakpoint", "kink_or_smooth", "fit_line",

@@ -132,11 +132,17 @@ std::string kept_from_source(const ParamSet& now, std::size_t first_open, const 
   return out.empty() ? std::string() : fmt::format("{}", fmt::join(out, ", "));
 }
 
-// The new run directory of --from: the checkpoint as its checkpoint.bin, and the rows
-// and snapshots the source run had written up to it (the resume cuts the rows after it).
+// The new run directory of --from: the checkpoint as its checkpoint.bin, and the rows,
+// snapshots and stage-end checkpoints (of the stages done in it: the states the analysis
+// reads, e.g. the relaxation's start) the source run had written up to it (the resume
+// cuts the rows after it).
 void seed_branch(const fs::path& src, const std::string& from, const fs::path& out,
-                 const std::vector<std::pair<double, std::string>>& snapshots) {
+                 const std::vector<std::pair<double, std::string>>& snapshots, const std::vector<StageRecord>& done) {
   fs::copy_file(from, out / "checkpoint.bin", fs::copy_options::overwrite_existing);
+  for (const auto& d : done) {
+    const std::string name = "checkpoint_end_" + d.type + ".bin";
+    if (fs::exists(src / name)) fs::copy_file(src / name, out / name, fs::copy_options::overwrite_existing);
+  }
   for (const char* name : {"timeseries.csv", "fracture_progress.csv", "trajectory.csv"})
     if (fs::exists(src / name)) fs::copy_file(src / name, out / name, fs::copy_options::overwrite_existing);
   for (const auto& [t, file] : snapshots) {
@@ -159,6 +165,7 @@ int run_command(const RunOptions& o) {
   std::int32_t branch_step = 0;  // --from: the stage index the checkpoint is in
   std::size_t first_open = 0;    // --from: the first stage still to run from its start
   std::vector<std::pair<double, std::string>> snapshots;
+  std::vector<StageRecord> done;  // --from: the stages done in the checkpoint
   try {
     if (o.previous && !resuming) throw ConfigError("--previous goes with --resume DIR");
     if (branching) {
@@ -181,6 +188,7 @@ int run_command(const RunOptions& o) {
       check_branch(from_ps, ps, first_open, x.state().layers, o.from);
       branch_step = x.state().stage;
       snapshots = x.snapshots();
+      done = x.state().done;
       if (fs::exists(out) && !fs::is_empty(out) && !o.force)
         throw ConfigError(fmt::format("run directory '{}' exists; use --force to overwrite it, or --out DIR", out));
     } else if (resuming) {
@@ -209,7 +217,7 @@ int run_command(const RunOptions& o) {
   }
   try {
     if (!resuming) start_run_dir(ps, out, o.force);
-    if (branching) seed_branch(fs::path(o.from).parent_path(), o.from, out, snapshots);
+    if (branching) seed_branch(fs::path(o.from).parent_path(), o.from, out, snapshots, done);
     Log log((fs::path(out) / "log.txt").string());
     log.info("crumble {} {} {} -> {}", CRUMBLE_VERSION, resuming ? "resume" : branching ? "run --from" : "run",
              resuming ? out : branching ? o.from : o.case_file, out);

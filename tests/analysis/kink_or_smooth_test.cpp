@@ -35,7 +35,7 @@ TEST(KinkOrSmooth, PolynomialResidualsHaveTheirClosedForms) {
   EXPECT_NEAR(polynomial_sse(x, sq, 1), 4.0, 1e-12);  // best line -1 + 3x: residuals +-1
   EXPECT_NEAR(polynomial_sse(x, sq, 2), 0.0, 1e-12);
   EXPECT_NEAR(polynomial_sse(x, cube, 3), 0.0, 1e-10);  // 1 + x^3
-  EXPECT_NEAR(polynomial_sse(x, sq, 0), 50.0, 1e-12);   // about the mean 3.5
+  EXPECT_NEAR(polynomial_sse(x, sq, 0), 49.0, 1e-12);   // about the mean 3.5: 12.25 + 6.25 + 0.25 + 30.25
   EXPECT_THROW(polynomial_sse(std::vector<double>{1, 1, 2}, std::vector<double>{0, 0, 0}, 2), std::invalid_argument);
 }
 

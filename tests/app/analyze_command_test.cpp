@@ -153,3 +153,28 @@ TEST(AnalyzeCommand, PackingMeasuresReadTheRelaxationsEnd) {
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_NE(slurp(run / "summary.json").find("\"psi6_global\": null"), std::string::npos);
 }
+
+TEST(AnalyzeCommand, MotionIsRecomputedFromTheEndCheckpointsOrKept) {
+  // The relaxation's and the whole fracture's D2_min come again from the end checkpoints
+  // (the same numbers; a threshold of 0 counts every powder with any non-affine motion);
+  // the windows that only the running stage knew (before the peak, the fracture's
+  // modulus) are kept from summary.json.
+  const fs::path d = fs::temp_directory_path() / "crumble_analyze_motion";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const fs::path run = crumble::test::short_run(d);
+  const auto first = slurp(run / "summary.json");
+  const char* again_keys[] = {"d2min_relax_mean",    "d2min_relax_p95",    "d2min_fracture_mean",
+                              "d2min_fracture_median", "d2min_prepeak_mean", "d2min_prepeak_rearranging"};
+  auto r = sh("analyze " + run.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto again = slurp(run / "summary.json");
+  for (const char* k : again_keys)
+    EXPECT_EQ(crumble::test::json_number(again, k), crumble::test::json_number(first, k)) << k;
+  r = sh("analyze " + run.string() + " --set analysis.d2min_threshold=0");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto set = slurp(run / "summary.json");
+  EXPECT_EQ(crumble::test::json_number(set, "d2min_fracture_rearranging"), 1.0);
+  EXPECT_EQ(crumble::test::json_number(set, "d2min_prepeak_rearranging"),
+            crumble::test::json_number(first, "d2min_prepeak_rearranging"));  // kept, not recomputed
+}

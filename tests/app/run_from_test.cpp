@@ -103,16 +103,16 @@ TEST(RunFrom, ChangesTheStagesStillToRun) {
   EXPECT_GE(std::count(pa.begin(), pa.end(), '\n'), 4);
 }
 
-// A source written by an older build (fracture_progress.csv without the last two
-// columns): the branch widens the header on resume, so its rows line up with it and
-// equal the source's own.
+// A source written by an older build (fracture_progress.csv without the last five
+// columns, the non-affine motion's): the branch widens the header on resume, so its rows
+// line up with it and equal the source's own.
 TEST(RunFrom, WidensAnOlderBuildsProgressHeader) {
   const auto& src = source();
   const auto d = crumble::test::scratch_dir("crumble_from", "old_header");
   fs::copy(src, d / "src", fs::copy_options::recursive);
   const std::string rows = slurp(src / "fracture_progress.csv");
   const std::string header = rows.substr(0, rows.find('\n'));
-  const std::string tail = ",crack_bottom_fraction,crack_top_fraction";
+  const std::string tail = ",d2min_mean,d2min_median,d2min_p95,rearranging_fraction,d2min_corr_length";
   ASSERT_EQ(header.substr(header.size() - tail.size()), tail);
   std::ofstream(d / "src" / "fracture_progress.csv") << header.substr(0, header.size() - tail.size()) << "\n";
   const auto out = d / "run";
