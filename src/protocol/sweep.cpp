@@ -299,7 +299,10 @@ std::vector<std::string> write_sweep_tables(const SweepPlan& plan) {
   std::vector<std::string> shape_keys = {"free_area_fraction",    "fractal_dimension",        "six_contact_fraction",
                                          "mean_coordination",     "crack_powders",            "fragments_min_cluster",
                                          "largest_fragment_fraction", "psi6_global",          "psi6_local",
-                                         "crystalline_fraction",  "local_free_area_sd",       "large_hole_fraction"};
+                                         "crystalline_fraction",  "local_free_area_sd",       "large_hole_fraction",
+                                         "coordination_excess",   "rattler_fraction",         "d2min_relax_mean",
+                                         "d2min_prepeak_mean",    "d2min_prepeak_rearranging", "d2min_prepeak_corr_length",
+                                         "shear_modulus_relax"};
   std::ofstream bp(fs::path(plan.out) / "breakpoints.csv");
   bp << "chi,delta_g,slope_left,slope_right,rms,points,y_break,delta_g_boot_mean,delta_g_boot_sd,delta_g_p16,"
         "delta_g_p84,boot_samples,measure,delta_aicc,smooth_degree,kink_share,kink_breakpoint,kink_breakpoint_sd\n";
