@@ -203,16 +203,11 @@ std::size_t pair_forces_gather(Particles& p, const Box& box, ContactList& cl, co
     k.P = cl.packed.data();
     kq.fn = pass_fn(kick->ahead);
   }
-  std::size_t count = 0;
-  int over = 0;
-#pragma omp parallel num_threads(nt) reduction(+ : count) reduction(| : over)
-  {
-    // Each thread owns the powders [a0, a1) and the pairs they are i of. A powder is
-    // summed (and kicked) by its thread right after the block holding its last pair as
-    // i, unless one of its pairs as j belongs to another thread (i < a0): those wait for
-    // the barrier.
-    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t T = static_cast<std::size_t>(omp_get_num_threads());
+  // Each thread owns the powders [a0, a1) and the pairs they are i of. A powder is summed
+  // (and kicked) by its thread right after the block holding its last pair as i, unless
+  // one of its pairs as j belongs to another thread (i < a0): those wait for the barrier.
+  const PassKicker* kp = kick != nullptr ? &kq : nullptr;
+  auto own_share = [&](std::size_t t, std::size_t T, std::size_t& count, int& over) {
     // Equal shares of pairs (the pair loop is the larger part of the work).
     auto split = [&](std::size_t u) -> std::size_t {
       if (u == 0) return 0;
@@ -223,7 +218,6 @@ std::size_t pair_forces_gather(Particles& p, const Box& box, ContactList& cl, co
     const std::size_t a0 = split(t), a1 = split(t + 1);
     auto& deferred = cl.deferred_scratch[t];
     deferred.clear();
-    const PassKicker* kp = kick != nullptr ? &kq : nullptr;
     std::size_t a = a0, k = IS[a0];
     const std::size_t kend = IS[a1];
     for (;;) {
@@ -236,9 +230,10 @@ std::size_t pair_forces_gather(Particles& p, const Box& box, ContactList& cl, co
       count += block(q, c, k, k1);
       k = k1;
     }
-#pragma omp barrier
-    // The waiting powders of all threads, shared out evenly (their sums and kicks do not
-    // depend on which thread does them).
+  };
+  // After the barrier: the waiting powders of all threads, shared out evenly (their sums
+  // and kicks do not depend on which thread does them).
+  auto deferred_share = [&](std::size_t t, std::size_t T, int& over) {
     std::size_t total = 0;
     for (std::size_t u = 0; u < T; ++u) total += cl.deferred_scratch[u].size();
     const std::size_t d0 = total * t / T, d1 = total * (t + 1) / T;
@@ -248,6 +243,23 @@ std::size_t pair_forces_gather(Particles& p, const Box& box, ContactList& cl, co
       const std::size_t lo = std::max(d0, base), hi = std::min(d1, base + list.size());
       if (lo < hi) over |= gather_list(sum, list.data() + (lo - base), hi - lo, kp);
       base += list.size();
+    }
+  };
+  std::size_t count = 0;
+  int over = 0;
+  if (nt == 1) {
+    // Outside OpenMP: a team of one still pays a futex system call at each barrier
+    // (libgomp wakes its waiters unconditionally), a few microseconds per step.
+    own_share(0, 1, count, over);
+    deferred_share(0, 1, over);
+  } else {
+#pragma omp parallel num_threads(nt) reduction(+ : count) reduction(| : over)
+    {
+      const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+      const std::size_t T = static_cast<std::size_t>(omp_get_num_threads());
+      own_share(t, T, count, over);
+#pragma omp barrier
+      deferred_share(t, T, over);
     }
   }
   if (moved_far != nullptr) *moved_far = over;
