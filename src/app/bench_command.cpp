@@ -131,12 +131,12 @@ int bench_command(const BenchOptions& o) {
     fmt::print(
         "{{\"system\": \"{}\", \"particles\": {}, \"steps\": {}, \"threads\": {}, \"chi\": {}, \"seconds\": {:.6g}, "
         "\"ms_per_step\": {:.6g}, \"particle_steps_per_second\": {:.6g}, \"contacts\": {}, \"pairs_listed\": {}, "
-        "\"rebuilds\": {}, \"lanes\": \"{}\"}}\n",
+        "\"rebuilds\": {}, \"lanes\": \"{}\", \"sums\": \"{}\"}}\n",
         o.system, e.p.size(), o.steps, threads, chi, sec, 1e3 * sec / o.steps, pss, e.touching, e.contacts().size(),
-        e.rebuilds - r0, lane_set_name(lane_set()));
+        e.rebuilds - r0, lane_set_name(lane_set()), sum_variant_name(sum_variant()));
   } else {
-    fmt::print("crumble bench ({}): {} powders, {} steps, chi = {}%, {} thread(s), pair loop with {} lanes\n", o.system,
-               e.p.size(), o.steps, chi, threads, lane_set_name(lane_set()));
+    fmt::print("crumble bench ({}): {} powders, {} steps, chi = {}%, {} thread(s), pair loop with {} lanes, sums {}\n",
+               o.system, e.p.size(), o.steps, chi, threads, lane_set_name(lane_set()), sum_variant_reason());
     fmt::print("  {:.4g} s, {:.4g} ms/step, {:.4g} M particle-steps/s\n", sec, 1e3 * sec / o.steps, pss / 1e6);
     fmt::print("  contacts {} (listed pairs {}), list rebuilds {}\n", e.touching, e.contacts().size(), e.rebuilds - r0);
   }

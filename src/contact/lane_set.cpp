@@ -1,10 +1,15 @@
 // Which copy of the pair loop runs (contact/pair_block.hpp): the widest lane
 // set that this build compiled and this CPU supports, or the one CRUMBLE_LANES
 // names.
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
+#include <random>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "contact/pair_block.hpp"
 #include "integrate/kick.hpp"
@@ -99,7 +104,104 @@ KickFn kick_fn(bool drift) {
   }
 }
 
+namespace {
+std::string& sums_reason() {
+  static std::string r;
+  return r;
+}
+
+// Best of 7 times of the sums of a list like a sorted packing's (16,384 powders, 0 to 6
+// pairs a side, the pairs as j among the hundred powders before), in microseconds.
+double time_sums(SumFn fn) {
+  constexpr std::size_t n = 16384;
+  static const auto data = [] {
+    struct D {
+      std::vector<std::uint32_t> is{0}, js{0}, jp;
+      std::vector<double> f, r, out;
+    } d;
+    std::mt19937 rng(7);
+    std::uniform_int_distribution<std::uint32_t> count(0, 6);
+    for (std::size_t a = 0; a < n; ++a) d.is.push_back(d.is.back() + count(rng));
+    const std::uint32_t m = d.is.back();
+    for (std::size_t a = 0; a < n; ++a) {
+      // A sorted list's pairs as j are pairs of powders a little before a.
+      const std::uint32_t lo = d.is[a > 100 ? a - 100 : 0], hi = std::max(d.is[a], lo + 1);
+      const std::uint32_t top = std::min(hi, m);
+      std::uniform_int_distribution<std::uint32_t> pick(lo, top > lo ? top - 1 : lo);
+      std::vector<std::uint32_t> ks(top > lo ? count(rng) : 0);
+      for (auto& k : ks) k = pick(rng);
+      std::sort(ks.begin(), ks.end());
+      d.jp.insert(d.jp.end(), ks.begin(), ks.end());
+      d.js.push_back(static_cast<std::uint32_t>(d.jp.size()));
+    }
+    d.f.assign(m, 1e-3);
+    d.r.assign(n, 1e-4);
+    d.out.assign(3 * n, 0.0);
+    return d;
+  }();
+  auto& d = const_cast<std::remove_const_t<decltype(data)>&>(data);
+  const SumData g{d.is.data(), d.js.data(), d.jp.data(), d.f.data(), d.f.data(), d.f.data(), d.r.data(),
+                  d.out.data(), d.out.data() + n, d.out.data() + 2 * n};
+  double best = 1e300;
+  for (int rep = 0; rep < 8; ++rep) {
+    const auto t0 = std::chrono::steady_clock::now();
+    fn(g, 0, n);
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    if (rep > 0) best = std::min(best, us);  // the first one warms the caches
+  }
+  return best;
+}
+
+// Both variants give the same bits, so the faster one on this CPU is picked by timing them
+// (about 20 ms, once per process): gathers are fast on some CPUs (AMD Zen 5, some Xeons)
+// and slow on others (a Skylake-SP Xeon: the sums one powder at a time made a 48 x 48 run
+// 1.3-1.7 times faster; docs/performance.md, "The force sums").
+SumVariant initial_sums() {
+  const char* want = std::getenv("CRUMBLE_SUMS");
+  if (want != nullptr && std::string(want) == "lanes") {
+    sums_reason() = "lanes (CRUMBLE_SUMS)";
+    return SumVariant::Lanes;
+  }
+  if (want != nullptr && std::string(want) == "scalar") {
+    sums_reason() = "scalar (CRUMBLE_SUMS)";
+    return SumVariant::Scalar;
+  }
+  if (want != nullptr && *want != '\0')
+    std::fprintf(stderr, "crumble: CRUMBLE_SUMS=%s: the sums are \"lanes\" or \"scalar\"; timing both\n", want);
+  SumFn lanes = nullptr;
+  switch (lane_set()) {
+    case LaneSet::AVX512: lanes = pick_sum_avx512(); break;
+    case LaneSet::AVX2: lanes = pick_sum_avx2(); break;
+    default: break;
+  }
+  if (lanes == nullptr) {
+    sums_reason() = "scalar (the scalar lane set)";
+    return SumVariant::Scalar;
+  }
+  const double tl = time_sums(lanes), ts = time_sums(pick_sum_scalar());
+  const SumVariant v = ts < tl ? SumVariant::Scalar : SumVariant::Lanes;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%s (timed on this CPU: %.0f us one powder at a time, %.0f us in lanes)",
+                v == SumVariant::Scalar ? "scalar" : "lanes", ts, tl);
+  sums_reason() = buf;
+  return v;
+}
+SumVariant& current_sums() {
+  static SumVariant v = initial_sums();
+  return v;
+}
+}  // namespace
+
+std::string sum_variant_reason() {
+  current_sums();
+  return sums_reason();
+}
+SumVariant sum_variant() { return current_sums(); }
+void set_sum_variant(SumVariant v) { current_sums() = v; }
+std::string sum_variant_name(SumVariant v) { return v == SumVariant::Scalar ? "scalar" : "lanes"; }
+
 SumFn sum_fn() {
+  if (sum_variant() == SumVariant::Scalar) return pick_sum_scalar();
   switch (lane_set()) {
     case LaneSet::AVX512: return pick_sum_avx512();
     case LaneSet::AVX2: return pick_sum_avx2();

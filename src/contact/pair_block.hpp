@@ -75,7 +75,7 @@ using SumFn = void (*)(const SumData&, std::size_t, std::size_t);
 SumFn pick_sum_scalar();
 SumFn pick_sum_avx2();
 SumFn pick_sum_avx512();
-SumFn sum_fn();  // the lane set's (lane_set.cpp)
+SumFn sum_fn();  // the lane set's, or one powder at a time (sum_variant)
 
 // The lane sets this build and this CPU can both run, narrowest first.
 std::vector<LaneSet> available_lane_sets();
@@ -86,5 +86,16 @@ LaneSet lane_set();
 void set_lane_set(LaneSet s);
 std::string lane_set_name(LaneSet s);  // "scalar", "avx2", "avx512"
 int lane_width(LaneSet s);             // pairs per vector: 1, 4, 8
+
+// The per-powder force sums (contact/sum_lanes.inc): "lanes", the lane set's gathers, W
+// powders at a time, or "scalar", one powder at a time. Both give the same bits; which is
+// faster depends on the CPU's gathers, so the default is the faster of the two timed on
+// this CPU at the first use, or CRUMBLE_SUMS's choice ("lanes" or "scalar").
+// set_sum_variant changes it; sum_variant_reason() says which and why (for the log).
+enum class SumVariant : std::uint8_t { Lanes, Scalar };
+SumVariant sum_variant();
+void set_sum_variant(SumVariant v);
+std::string sum_variant_name(SumVariant v);  // "lanes", "scalar"
+std::string sum_variant_reason();
 
 }  // namespace crumble

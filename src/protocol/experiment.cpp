@@ -701,8 +701,8 @@ int Experiment::run(std::int64_t max_steps, bool one_stage) {
   }
   if (!announced_) {
     log_.info("{}", dt_reason);
-    log_.info("{} powders, {} thread(s), skin {:.3g} m, pair loop with {} lanes", e_.p.size(), omp_get_max_threads(),
-              e_.set.skin, lane_set_name(lane_set()));
+    log_.info("{} powders, {} thread(s), skin {:.3g} m, pair loop with {} lanes, sums {}", e_.p.size(),
+              omp_get_max_threads(), e_.set.skin, lane_set_name(lane_set()), sum_variant_reason());
     announced_ = true;
   }
   std::int64_t taken = 0;  // steps in this call

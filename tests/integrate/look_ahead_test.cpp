@@ -105,3 +105,25 @@ TEST(LookAhead, DropAheadTakesAChangeByHand) {
   }
   EXPECT_EQ(first_difference(plain, ahead), "");
 }
+
+// The sums one powder at a time (CRUMBLE_SUMS = "scalar") against the lane set's gathers:
+// the same run, bit for bit, on every lane set.
+TEST(SumVariant, OnePowderAtATimeGivesTheSameRunAsTheLanes) {
+  LaneGuard guard;
+  for (const LaneSet s : available_lane_sets()) {
+    set_lane_set(s);
+    SCOPED_TRACE("lanes " + lane_set_name(s));
+    Engine lanes, scalar;
+    setup(lanes);
+    setup(scalar);
+    for (int k = 0; k < 400; ++k) {
+      set_sum_variant(SumVariant::Lanes);
+      lanes.step(true);
+      set_sum_variant(SumVariant::Scalar);
+      scalar.step(true);
+      const std::string d = first_difference(lanes, scalar);
+      ASSERT_EQ(d, "") << "after step " << k + 1;
+    }
+    EXPECT_GT(scalar.rebuilds, 3);
+  }
+}
