@@ -10,7 +10,8 @@ stand beside a 27-run comparison point. Then where the cracks are: the share of 
 powders in the lowest and the highest tenth of the sample per Delta, over chi and seeds
 (failure along a boundary layer). Then the damage before the fracture: the share of
 the free powders that lost a contact of the formed network before the fracture began
-(summary.json's prefracture_damaged_fraction, in percent), per point. Last, what each
+(summary.json's prefracture_damaged_fraction, in percent), per point; the order at the
+fracture's start (crystalline fraction, global psi_6, large holes). Last, what each
 set costs: the mean steps and simulated time of each stage over its runs.
 """
 import argparse
@@ -70,6 +71,15 @@ def main(argv=None):
         cells = [ms([100.0 * x for c, d in POINTS for x in vals(runs, c, d, "prefracture_damaged_fraction")])
                  for runs in data.values()]
         L.append("| all | all | " + " | ".join(cells) + " |")
+    # Order at the fracture's start (the packing measures; empty for runs made before them
+    # until `crumble analyze RUN` adds them): crystalline fraction / psi_6 global / large holes.
+    if any(vals(runs, c, d, "crystalline_fraction") for runs in data.values() for c, d in POINTS):
+        L += ["", "| chi | Delta | " + " | ".join(f"{n}: crystalline / psi_6 / large holes" for n in data) + " |",
+              "| --- | --- | " + " | ".join("---" for _ in data) + " |"]
+        for c, d in POINTS:
+            cells = [" / ".join(ms(vals(runs, c, d, k)) for k in
+                                ("crystalline_fraction", "psi6_global", "large_hole_fraction")) for runs in data.values()]
+            L.append(f"| {c:g} | {d:g} | " + " | ".join(cells) + " |")
     # What each set costs: steps and simulated time of each stage (summary.json stages[]).
     types = []
     for runs in data.values():

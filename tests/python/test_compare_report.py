@@ -21,6 +21,7 @@ def make_set(root, df3):
                      "crack_powders": 100 * chi + seed, "fragments_min_cluster": 1,
                      "crack_bottom_fraction": 0.1 * seed if delta == 3 else 0.5, "crack_top_fraction": 0.0,
                      "prefracture_damaged_fraction": 0.01 * chi * seed,
+                     "crystalline_fraction": 0.9 - 0.1 * delta, "psi6_global": 0.8, "large_hole_fraction": 0.01 * seed,
                      "stages": [{"type": "compress", "steps": 1000 * seed, "sim_time": 0.001 * seed},
                                 {"type": "fracture", "steps": 500, "sim_time": 0.002}]}
                 with open(os.path.join(d, "summary.json"), "w") as f:
@@ -47,6 +48,8 @@ def test_two_sets_side_by_side(tmp_path):
     assert "| one | 0.5 ± 0 / 0 ± 0 | 0.5 ± 0 / 0 ± 0 | 0.15 ± 0.058 / 0 ± 0 |" in out
     # damaged before the fracture: chi 5 gives 5 % and 10 % for seeds 1 and 2
     assert "| 5 | 3 | 7.5 ± 3.5 | 7.5 ± 3.5 |" in out
+    # order at the fracture's start: chi 1, Delta 1: crystalline 0.8, psi_6 0.8, holes 0.01 and 0.02
+    assert "| 1 | 1 | 0.8 ± 0 / 0.8 ± 0 / 0.015 ± 0.0071 | 0.8 ± 0 / 0.8 ± 0 / 0.015 ± 0.0071 |" in out
     # stage costs over the 12 runs read (seeds 1 and 2 alternate): compress 1500 +- 522 steps
     cost = [l for l in out.splitlines() if l.startswith("| set | compress")]
     assert cost == ["| set | compress: steps / simulated s | fracture: steps / simulated s |"]
