@@ -56,6 +56,17 @@ target_compile_options(crumble_lib PUBLIC -Wall -Wextra ${CRUMBLE_FAST_FLAGS})
 target_link_libraries(crumble_lib PUBLIC OpenMP::OpenMP_CXX fmt::fmt tomlplusplus::tomlplusplus CLI11::CLI11 PkgConfig::CAIRO PkgConfig::XXHASH
                       voro::voro)
 target_compile_definitions(crumble_lib PUBLIC CRUMBLE_VERSION="${PROJECT_VERSION}" CRUMBLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The git commit, written at build time (only when it changes): crumble::build_commit(),
+# and version.txt, the package version cpack reads.
+set(CRUMBLE_VERSION_CPP ${CMAKE_BINARY_DIR}/generated/version.cpp)
+add_custom_target(crumble_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUT_CPP=${CRUMBLE_VERSION_CPP} -DOUT_TXT=${CMAKE_BINARY_DIR}/version.txt
+          -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${CRUMBLE_VERSION_CPP} ${CMAKE_BINARY_DIR}/version.txt
+  COMMENT "crumble version and git commit")
+target_sources(crumble_lib PRIVATE ${CRUMBLE_VERSION_CPP})
+add_dependencies(crumble_lib crumble_version)
 if(MPI_CXX_FOUND)
   target_link_libraries(crumble_lib PUBLIC MPI::MPI_CXX)
   target_compile_definitions(crumble_lib PUBLIC CRUMBLE_HAVE_MPI=1)

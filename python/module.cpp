@@ -21,6 +21,7 @@
 #include "analysis/line_fit.hpp"
 #include "analysis/packing_measures.hpp"
 #include "app/commands.hpp"
+#include "core/version.hpp"
 #include "io/config.hpp"
 #include "protocol/experiment.hpp"
 #include "protocol/validate.hpp"
@@ -105,7 +106,7 @@ std::unique_ptr<PyExperiment> make_experiment(const ParamSet& ps, const std::str
   }
   h->log = std::make_unique<Log>((fs::path(out) / "log.txt").string(), quiet);
   if (mode == "new") {
-    h->log->info("crumble {} run (Python) -> {}", CRUMBLE_VERSION, out);
+    h->log->info("crumble {} run (Python) -> {}", version_text(), out);
     h->x = std::make_unique<Experiment>(*h->ps, out, *h->log);
   } else if (mode == "resume") {
     h->x = std::make_unique<Experiment>(Experiment::resume(*h->ps, out, *h->log));
@@ -159,6 +160,7 @@ py::dict cracks_dict(const CrackResult& r) {
 PYBIND11_MODULE(_crumble, m) {
   m.doc() = "crumble: 2D DEM of adhesive powders (C++ core); use the `crumble` package";
   m.attr("__version__") = CRUMBLE_VERSION;
+  m.attr("__commit__") = build_commit();
   py::register_exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
 
   // ---- parameters

@@ -21,7 +21,7 @@ import re
 import numpy as np
 
 from . import _crumble
-from ._crumble import ConfigError, __version__  # noqa: F401
+from ._crumble import ConfigError, __commit__, __version__  # noqa: F401
 from ._crumble import (box_count as _box_count, coordination_numbers, fit_breakpoint,  # noqa: F401
                        fit_line, free_area_fraction, kink_or_smooth, measure_packing, parameter_table)
 

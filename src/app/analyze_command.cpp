@@ -4,6 +4,7 @@
 
 #include "app/commands.hpp"
 #include "analysis/prefracture_damage.hpp"
+#include "core/version.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "neighbor/contact_list.hpp"
@@ -75,7 +76,7 @@ int analyze_command(const std::string& dir, const std::vector<std::string>& sets
   }
   try {
     Log log((fs::path(dir) / "log.txt").string());
-    log.info("crumble {} analyze {}{}", CRUMBLE_VERSION, dir, sets.empty() ? "" : fmt::format(" --set {}", fmt::join(sets, " --set ")));
+    log.info("crumble {} analyze {}{}", version_text(), dir, sets.empty() ? "" : fmt::format(" --set {}", fmt::join(sets, " --set ")));
     auto x = Experiment::load(ps, dir, "checkpoint_end_fracture.bin", log);
     if (!reference_checkpoint.empty()) {
       x.set_initial_contacts(std::move(reference));

@@ -3,11 +3,12 @@
 
 #include "app/analysis_commands.hpp"
 #include "app/commands.hpp"
+#include "core/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"crumble: DEM of adhesive powders and their fracture (Matsui et al. 2010)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", CRUMBLE_VERSION);
+  app.set_version_flag("--version", "crumble " + crumble::version_text());
 
   crumble::RunOptions ro;
   auto* run = app.add_subcommand("run", "run a case: a particle file and stages, or the paper's experiment");

@@ -9,6 +9,7 @@
 
 #include "app/commands.hpp"
 #include "core/stop_request.hpp"
+#include "core/version.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "protocol/experiment.hpp"
@@ -212,7 +213,7 @@ int run_command(const RunOptions& o) {
     if (!resuming) start_run_dir(ps, out, o.force);
     if (branching) seed_branch(fs::path(o.from).parent_path(), o.from, out, snapshots);
     Log log((fs::path(out) / "log.txt").string());
-    log.info("crumble {} {} {} -> {}", CRUMBLE_VERSION, resuming ? "resume" : branching ? "run --from" : "run",
+    log.info("crumble {} {} {} -> {}", version_text(), resuming ? "resume" : branching ? "run --from" : "run",
              resuming ? out : branching ? o.from : o.case_file, out);
     if (!resuming) log.info("{}", describe_estimate(estimate_run(ps, omp_get_max_threads())));
     int rc = 0;

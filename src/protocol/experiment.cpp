@@ -25,6 +25,7 @@
 #include "io/snapshot.hpp"
 #include "io/trajectory_csv.hpp"
 #include "core/stop_request.hpp"
+#include "core/version.hpp"
 #include "protocol/sample.hpp"
 #include "protocol/setup.hpp"
 
@@ -477,6 +478,7 @@ void Experiment::write_summary(double wall_total) {
   stages += "]";
   JsonObject j;
   j.str("crumble_version", CRUMBLE_VERSION)
+      .str("crumble_commit", build_commit())
       .integer("particles", static_cast<std::int64_t>(e_.p.size()))
       .num("dt", e_.set.dt)
       .integer("steps", e_.step_count)
