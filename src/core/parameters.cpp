@@ -265,7 +265,8 @@ static std::string bounds_text(const ParamSpec& s) {
 ParamValue check_value(const ParamSpec& s, const ParamValue& v, const std::string& where) {
   auto in_range = [&](double x) {
     if (!std::isfinite(x) || x < s.lo || x > s.hi || (s.lo_open && x == s.lo))
-      throw ConfigError(fmt::format("{}: '{}' = {} is out of range {} {}", where, s.key, x, bounds_text(s), s.unit));
+      throw ConfigError(fmt::format("{}: '{}' = {} is out of range {}{}", where, s.key, x, bounds_text(s),
+                                    s.unit.empty() || s.unit == "-" ? "" : " " + s.unit));  // "-": no unit
     return x;
   };
   switch (s.kind) {

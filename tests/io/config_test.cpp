@@ -63,3 +63,25 @@ TEST(Config, EveryBuiltInDefaultLoadsAsItsKind) {
   // The case that slipped through once: a real parameter whose default is an integer literal.
   EXPECT_DOUBLE_EQ(ps.real("analysis.box_min_occupancy"), 8.0);
 }
+
+TEST(Config, AnOutOfRangeValueEndsAtItsRangeOrUnit) {
+  auto message = [](const std::string& toml) {
+    try {
+      parse_config(toml, "case.toml", ".");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("[sample]\nnx = -3\n"), "case.toml:2: 'sample.nx' = -3 is out of range [0, 1000000]");
+  EXPECT_EQ(message("[contact]\nchi = 80.0\n"), "case.toml:2: 'contact.chi' = 80 is out of range [0, 50] %");
+  EXPECT_EQ(message("[[stage]]\ntype = \"relax\"\ngamma0 = 0.0\n"),
+            "case.toml:3: 'stage.relax.gamma0' = 0 is out of range (0, 10]");
+  ParamSet ps = parse_config("", "case.toml", ".");
+  try {
+    apply_override(ps, "sample.nx=-3");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "--set sample.nx: 'sample.nx' = -3 is out of range [0, 1000000]");
+  }
+}

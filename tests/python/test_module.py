@@ -57,6 +57,15 @@ def test_errors_are_the_command_lines_and_name_the_key(tmp_path, table, key, val
     assert message in str(f.value) and "bad.toml:2" in str(f.value)
 
 
+def test_an_out_of_range_message_ends_at_the_range():
+    with pytest.raises(crumble.ConfigError) as e:
+        crumble.from_dict({"sample": {"nx": -3}})
+    assert str(e.value) == "<dict>:2: 'sample.nx' = -3 is out of range [0, 1000000]"
+    with pytest.raises(crumble.ConfigError) as e:
+        crumble.from_dict({"sample": {"nx": 12, "ny": 12}}).set("sample.ny", -3)
+    assert str(e.value).endswith("'sample.ny' = -3 is out of range [0, 1000000]")
+
+
 def test_set_checks_like_dash_dash_set():
     case = crumble.from_dict({"sample": {"nx": 12, "ny": 12}, "stage": [{"type": "fracture"}]})
     case.set("contact.chi", 2.5).set("stage.fracture.max_strain", 0.05)
