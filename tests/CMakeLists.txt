@@ -16,6 +16,10 @@ if(NOT CRUMBLE_NATIVE)
 endif()
 add_test(NAME IsaSymbolsSelftest COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/isa_symbols_selftest.sh)
 add_test(NAME FiguresSelftest COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/figures_selftest.sh)
+# A case's out-of-range messages and its default stages, from the command line.
+add_test(NAME CaseMessages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/case_messages_test.sh $<TARGET_FILE:crumble>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(CaseMessages PROPERTIES TIMEOUT 600)
 
 # pytest tests (tests/python) with Debian's python3. A test whose package is missing is
 # reported as skipped by ctest (exit 77) and named at configure time; the build goes on.

@@ -124,6 +124,15 @@ ParamSet parse_config(const std::string& text, const std::string& src, const std
       ps.origin[full] = line_of(v, src);
     }
   }
+  if (!root.contains("stage")) {
+    // No [[stage]]: the paper's experiment, each stage with its defaults (examples/paper.toml).
+    for (const char* type : {"compress", "relax", "fracture"}) {
+      StageConfig sc;
+      sc.type = type;
+      fill_stage_defaults(sc, src);
+      ps.stages.push_back(std::move(sc));
+    }
+  }
   return ps;
 }
 

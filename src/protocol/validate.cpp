@@ -79,7 +79,8 @@ void check_file(const ParamSet& ps) {
 }  // namespace
 
 void validate_case(const ParamSet& ps) {
-  if (ps.stages.empty()) throw ConfigError("no [[stage]] given; nothing to run");
+  if (ps.stages.empty()) throw ConfigError("an empty stage list; nothing to run (without any stage key a case runs the paper's "
+                        "compress, relax and fracture)");
   const auto nx = ps.integer("sample.nx"), ny = ps.integer("sample.ny");
   const bool grid = nx > 0;
   const bool file = !ps.text("particles.file").empty();
@@ -96,7 +97,8 @@ void validate_case(const ParamSet& ps) {
   bool has_layers = false;
   for (const auto& st : ps.stages) {
     if (st.type == "compress" && !grid)
-      throw ConfigError("stage 'compress' needs the paper's grid sample: set sample.nx and sample.ny");
+      throw ConfigError("stage 'compress' needs the paper's grid sample: set sample.nx and sample.ny (a case without "
+                        "[[stage]] runs the paper's compress, relax and fracture; a particle file needs its own [[stage]] list)");
     if (st.type == "relax" || st.type == "fracture") has_layers = true;
     if (st.type == "compress" && st.text("settle") != "none" && st.flag("adhesion"))
       throw ConfigError(fmt::format("stage.compress.settle = \"{}\" brings adhesion in after an adhesion-free "

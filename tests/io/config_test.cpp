@@ -64,6 +64,23 @@ TEST(Config, EveryBuiltInDefaultLoadsAsItsKind) {
   EXPECT_DOUBLE_EQ(ps.real("analysis.box_min_occupancy"), 8.0);
 }
 
+TEST(Config, ACaseWithoutStagesRunsThePapersThree) {
+  const ParamSet ps = parse_config("[sample]\nnx = 12\nny = 12\n", "nostage.toml", ".");
+  const ParamSet paper = load_config(std::string(CRUMBLE_SOURCE_DIR) + "/examples/paper.toml");
+  ASSERT_EQ(ps.stages.size(), 3u);
+  EXPECT_EQ(ps.stages[0].type, "compress");
+  EXPECT_EQ(ps.stages[1].type, "relax");
+  EXPECT_EQ(ps.stages[2].type, "fracture");
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(ps.stages[k].values, paper.stages[k].values) << ps.stages[k].type;
+  EXPECT_DOUBLE_EQ(std::get<double>(ps.stages[0].values.at("pressure")), 25.0);
+  EXPECT_DOUBLE_EQ(std::get<double>(ps.stages[1].values.at("gamma0")), 2.35e-2);
+  EXPECT_DOUBLE_EQ(std::get<double>(ps.stages[2].values.at("pressure")), 10.0);
+  // Given stages are kept as they are: no defaults added to them.
+  const ParamSet one = parse_config("[[stage]]\ntype = \"fracture\"\n", "one.toml", ".");
+  ASSERT_EQ(one.stages.size(), 1u);
+  EXPECT_EQ(one.stages[0].type, "fracture");
+}
+
 TEST(Config, AnOutOfRangeValueEndsAtItsRangeOrUnit) {
   auto message = [](const std::string& toml) {
     try {

@@ -57,6 +57,15 @@ def test_errors_are_the_command_lines_and_name_the_key(tmp_path, table, key, val
     assert message in str(f.value) and "bad.toml:2" in str(f.value)
 
 
+def test_from_dict_without_stages_is_the_papers_experiment():
+    case = crumble.from_dict({"sample": {"nx": 12, "ny": 12}})
+    paper = crumble.load(ROOT / "examples" / "paper.toml")
+    assert [s["type"] for s in case.stages] == ["compress", "relax", "fracture"]
+    assert case.stages == paper.stages  # paper.toml's stages are the defaults
+    assert case.stages[1]["gamma0"] == 2.35e-2 and case.stages[2]["pressure"] == 10.0
+    case.validate()
+
+
 def test_an_out_of_range_message_ends_at_the_range():
     with pytest.raises(crumble.ConfigError) as e:
         crumble.from_dict({"sample": {"nx": -3}})
