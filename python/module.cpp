@@ -23,6 +23,7 @@
 #include "app/commands.hpp"
 #include "core/version.hpp"
 #include "io/config.hpp"
+#include "io/run_lock.hpp"
 #include "protocol/experiment.hpp"
 #include "protocol/validate.hpp"
 
@@ -85,6 +86,7 @@ py::dict values_dict(const std::map<std::string, ParamValue>& m) {
 // ---- experiment -------------------------------------------------------------
 // Owns what Experiment refers to (the parameter set and the log) at fixed addresses.
 struct PyExperiment {
+  std::unique_ptr<RunDirLock> lock;  // new runs and resumes: one writer per run directory (released last)
   std::unique_ptr<ParamSet> ps;
   std::unique_ptr<Log> log;
   std::unique_ptr<Experiment> x;
@@ -99,10 +101,13 @@ std::unique_ptr<PyExperiment> make_experiment(const ParamSet& ps, const std::str
   h->out = out;
   if (mode == "new") {
     validate_case(*h->ps);
-    if (fs::exists(out) && !fs::is_empty(out) && !force)
+    h->lock = std::make_unique<RunDirLock>(out);
+    if (!run_dir_is_empty(out) && !force)
       throw ConfigError(fmt::format("run directory '{}' exists; pass force=True to overwrite it, or use "
                                     "crumble.resume('{}') to continue it", out, out));
     start_run_dir(*h->ps, out, force);
+  } else if (mode == "resume") {
+    h->lock = std::make_unique<RunDirLock>(out);
   }
   h->log = std::make_unique<Log>((fs::path(out) / "log.txt").string(), quiet);
   if (mode == "new") {

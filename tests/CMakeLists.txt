@@ -20,6 +20,10 @@ add_test(NAME FiguresSelftest COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/fig
 add_test(NAME CaseMessages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/case_messages_test.sh $<TARGET_FILE:crumble>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(CaseMessages PROPERTIES TIMEOUT 600)
+# One writer per run directory, with real processes.
+add_test(NAME RunDirLock COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/run_lock_test.sh $<TARGET_FILE:crumble>
+         ${PROJECT_SOURCE_DIR}/examples/quick.toml)
+set_tests_properties(RunDirLock PROPERTIES TIMEOUT 600)
 
 # pytest tests (tests/python) with Debian's python3. A test whose package is missing is
 # reported as skipped by ctest (exit 77) and named at configure time; the build goes on.

@@ -1,4 +1,5 @@
 #include <filesystem>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -7,6 +8,7 @@
 #include "core/version.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
+#include "io/run_lock.hpp"
 #include "neighbor/contact_list.hpp"
 #include "protocol/experiment.hpp"
 
@@ -43,9 +45,11 @@ int analyze_command(const std::string& dir, const std::vector<std::string>& sets
   ParamSet ps;
   std::string reference_checkpoint;  // non-empty: the initial network is read from it ...
   std::vector<IdPair> reference;     // ... and is this
+  std::optional<RunDirLock> lock;    // it rewrites summary.json and the maps: one writer
   try {
     const auto cfg = fs::path(dir) / "config.toml";
     if (!fs::exists(cfg)) throw ConfigError(fmt::format("{}: no config.toml (not a run directory)", dir));
+    lock.emplace(dir);
     if (!fs::exists(fs::path(dir) / "checkpoint_end_fracture.bin"))
       throw ConfigError(fmt::format("{}: no checkpoint_end_fracture.bin; the fracture stage has not finished", dir));
     ps = load_config(cfg.string());

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -12,6 +13,7 @@
 #include "core/version.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
+#include "io/run_lock.hpp"
 #include "protocol/experiment.hpp"
 #include "protocol/resources.hpp"
 #include "protocol/validate.hpp"
@@ -21,7 +23,7 @@ namespace crumble {
 namespace fs = std::filesystem;
 
 void start_run_dir(const ParamSet& ps, const std::string& out, bool force) {
-  if (force && fs::exists(out)) fs::remove_all(out);
+  if (force && fs::exists(out)) clear_run_dir(out);  // the lock file stays: the caller holds it
   fs::create_directories(out);
   // The resolved set; relative paths in it are kept relative to the case file.
   ParamSet resolved = ps;
@@ -161,6 +163,7 @@ int run_command(const RunOptions& o) {
   std::int32_t branch_step = 0;  // --from: the stage index the checkpoint is in
   std::size_t first_open = 0;    // --from: the first stage still to run from its start
   std::vector<std::pair<double, std::string>> snapshots;
+  std::optional<RunDirLock> lock;  // held until the run ends: one writer per run directory
   try {
     if (o.previous && !resuming) throw ConfigError("--previous goes with --resume DIR");
     if (branching) {
@@ -183,11 +186,13 @@ int run_command(const RunOptions& o) {
       check_branch(from_ps, ps, first_open, x.state().layers, o.from);
       branch_step = x.state().stage;
       snapshots = x.snapshots();
-      if (fs::exists(out) && !fs::is_empty(out) && !o.force)
+      lock.emplace(out);
+      if (!run_dir_is_empty(out) && !o.force)
         throw ConfigError(fmt::format("run directory '{}' exists; use --force to overwrite it, or --out DIR", out));
     } else if (resuming) {
       const auto cfg = fs::path(out) / "config.toml";
       if (!fs::exists(cfg)) throw ConfigError(fmt::format("--resume {}: no config.toml there (not a run directory)", out));
+      lock.emplace(out);
       if (!fs::exists(fs::path(out) / "checkpoint.bin") && !fs::exists(fs::path(out) / "checkpoint.prev.bin"))
         throw ConfigError(fmt::format("--resume {}: no checkpoint.bin yet; start the run again with --force", out));
       if (!o.sets.empty()) throw ConfigError("--set cannot change a run being resumed");
@@ -198,7 +203,8 @@ int run_command(const RunOptions& o) {
       ps = load_config(o.case_file);
       for (const auto& s : o.sets) apply_override(ps, s);
       validate_case(ps);
-      if (fs::exists(out) && !fs::is_empty(out) && !o.force)
+      lock.emplace(out);
+      if (!run_dir_is_empty(out) && !o.force)
         throw ConfigError(fmt::format("run directory '{}' exists; use --force to overwrite it, --resume {} to continue "
                                       "it, or --out DIR", out, out));
     }

@@ -2,6 +2,7 @@
 # the experiment by stage, by steps and whole (bit-identical to `crumble run`), the
 # state as numpy views, and the analysis giving the numbers of summary.json.
 import json
+import os
 import pathlib
 
 import numpy as np
@@ -73,6 +74,21 @@ def test_an_out_of_range_message_ends_at_the_range():
     with pytest.raises(crumble.ConfigError) as e:
         crumble.from_dict({"sample": {"nx": 12, "ny": 12}}).set("sample.ny", -3)
     assert str(e.value).endswith("'sample.ny' = -3 is out of range [0, 1000000]")
+
+
+def test_one_writer_per_run_directory(tmp_path):
+    case = crumble.from_dict({"sample": {"nx": 12, "ny": 12}})
+    out = tmp_path / "run"
+    x = crumble.Experiment(case, out, threads=1)
+    holder = f"is being written by another process (pid {os.getpid()}, which holds {out / '.lock'})"
+    with pytest.raises(crumble.ConfigError) as e:
+        crumble.Experiment(case, out, force=True)
+    assert holder in str(e.value)
+    cli = run_crumble(["run", "--resume", str(out)])  # another process
+    assert cli.returncode == 2 and holder in cli.stderr
+    assert (out / "config.toml").exists()
+    del x  # the lock goes with the experiment
+    crumble.Experiment(case, out, force=True)
 
 
 def test_set_checks_like_dash_dash_set():
