@@ -26,3 +26,9 @@ foreach(f ${CRUMBLE_PY_FILES})
   list(APPEND copied ${pkg}/${name})
 endforeach()
 add_custom_target(crumble_py ALL DEPENDS ${copied})
+
+# Installed where Debian's python3 finds it under the prefix /usr (the package); under
+# another prefix P: PYTHONPATH=P/lib/python3/dist-packages.
+set(CRUMBLE_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING "where the Python package goes, relative to the prefix")
+install(TARGETS _crumble LIBRARY DESTINATION ${CRUMBLE_PYTHON_INSTALL_DIR}/crumble)
+install(FILES ${CRUMBLE_PY_FILES} DESTINATION ${CRUMBLE_PYTHON_INSTALL_DIR}/crumble)

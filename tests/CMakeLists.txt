@@ -24,6 +24,13 @@ set_tests_properties(CaseMessages PROPERTIES TIMEOUT 600)
 add_test(NAME RunDirLock COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/run_lock_test.sh $<TARGET_FILE:crumble>
          ${PROJECT_SOURCE_DIR}/examples/quick.toml)
 set_tests_properties(RunDirLock PROPERTIES TIMEOUT 600)
+# Installing and packaging (after a full build: they install what it made). Exit 77 =
+# skipped, with the missing tool named.
+add_test(NAME InstallPrefix COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/install_test.sh ${CMAKE_BINARY_DIR}
+         ${PROJECT_SOURCE_DIR} $<IF:$<BOOL:${CRUMBLE_PYMODULE}>,ON,OFF>)
+add_test(NAME DebPackage COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/deb_test.sh ${CMAKE_BINARY_DIR}
+         $<IF:$<BOOL:${CRUMBLE_PYMODULE}>,ON,OFF>)
+set_tests_properties(InstallPrefix DebPackage PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RESOURCE_LOCK crumble_install)
 
 # pytest tests (tests/python) with Debian's python3. A test whose package is missing is
 # reported as skipped by ctest (exit 77) and named at configure time; the build goes on.

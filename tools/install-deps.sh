@@ -6,9 +6,9 @@
 set -euo pipefail
 pkgs=(cmake g++ make pkg-config git libgtest-dev googletest libbenchmark-dev libtomlplusplus-dev libcli11-dev
       libfmt-dev libomp-dev libcairo2-dev libopenmpi-dev openmpi-bin python3 python3-matplotlib python3-numpy
-      libxxhash-dev voro++-dev clang libclang-rt-14-dev)
+      libxxhash-dev voro++-dev clang libclang-rt-14-dev help2man dpkg-dev)
 # libxxhash-dev: checkpoint checksums. voro++-dev: the radical tessellation of the packing measures. clang + libclang-rt-14-dev: the libFuzzer targets
-# (tools/fuzz.sh). g++'s AddressSanitizer/UBSan runtimes (libasan8, libubsan1) come with g++.
+# (tools/fuzz.sh). help2man: the man page; dpkg-dev: dpkg-shlibdeps, the .deb's Depends (cpack -G DEB). g++'s AddressSanitizer/UBSan runtimes (libasan8, libubsan1) come with g++.
 optional=(python3-dev pybind11-dev python3-pytest python3-vtk9 lammps ffmpeg)
 missing() {
   local out=()

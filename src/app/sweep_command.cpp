@@ -113,8 +113,17 @@ void mpi_queue(const SweepPlan& plan, const std::string& exe, int rank, int size
 }
 #endif
 
+// tools/figures.py: installed, PREFIX/share/crumble/tools beside PREFIX/bin/crumble; in
+// a build tree (its CMakeCache.txt beside the binary), the source tree's.
+fs::path figures_script() {
+  const fs::path bin = fs::path(self_exe()).parent_path();
+  const fs::path installed = bin.parent_path() / "share" / "crumble" / "tools" / "figures.py";
+  if (fs::exists(installed) || !fs::exists(bin / "CMakeCache.txt")) return installed;
+  return fs::path(CRUMBLE_SOURCE_DIR) / "tools" / "figures.py";
+}
+
 void make_figures(const std::string& out) {
-  const fs::path script = fs::path(CRUMBLE_SOURCE_DIR) / "tools" / "figures.py";
+  const fs::path script = figures_script();
   const std::string py = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   if (!fs::exists(script)) {
     fmt::print(stderr, "[sweep] figures skipped: {} not found\n", script.string());
