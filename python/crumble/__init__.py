@@ -126,7 +126,8 @@ def _dict_to_toml(d):
 def from_dict(d, base_dir="."):
     """A case from a dict with the keys of a case file: {"sample": {"nx": 12}, "stage":
     [{"type": "compress"}, ...]} (dotted keys like "sample.nx" work too). Relative paths
-    (particles.file) are taken from base_dir. Errors name the key as for a file."""
+    (particles.file) are taken from base_dir. Without "stage": the paper's compress, relax
+    and fracture with their defaults. Errors name the key as for a file."""
     try:
         return Params(_crumble.parse_config(_dict_to_toml(d), "<dict>", os.fspath(base_dir)), "dict")
     except ConfigError as e:

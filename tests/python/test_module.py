@@ -70,7 +70,7 @@ def test_from_dict_without_stages_is_the_papers_experiment():
 def test_an_out_of_range_message_ends_at_the_range():
     with pytest.raises(crumble.ConfigError) as e:
         crumble.from_dict({"sample": {"nx": -3}})
-    assert str(e.value) == "<dict>:2: 'sample.nx' = -3 is out of range [0, 1000000]"
+    assert str(e.value) == "dict: 'sample.nx' = -3 is out of range [0, 1000000]"
     with pytest.raises(crumble.ConfigError) as e:
         crumble.from_dict({"sample": {"nx": 12, "ny": 12}}).set("sample.ny", -3)
     assert str(e.value).endswith("'sample.ny' = -3 is out of range [0, 1000000]")
