@@ -3,6 +3,9 @@
 # P/share/crumble (the Python module: python/CMakeLists.txt). `cpack -G DEB`: the same
 # files as a Debian package.
 include(GNUInstallDirs)
+# Installing (and cpack's preinstall) copies what the build made; it does not build
+# `all` first (that would build the tests too).
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 set(CRUMBLE_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/crumble)
 
 install(TARGETS crumble RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
