@@ -34,7 +34,11 @@ std::string holder_pid(int fd) {
 }  // namespace
 
 RunDirLock::RunDirLock(const std::string& dir) {
-  fs::create_directories(dir);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw ConfigError(fmt::format("cannot make the run directory '{}': {}", dir,
+                                  ec ? ec.message() : std::string("a file of that name exists")));
   const std::string path = (fs::path(dir) / run_lock_name).string();
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw ConfigError(fmt::format("cannot open the lock file {}: {}", path, std::strerror(errno)));

@@ -26,6 +26,12 @@ refused "--set stage.relax.gamma0: 'stage.relax.gamma0' = -1 is out of range (0,
 printf '[sample]\nnx = -3\nny = 8\n' >"$TMP/bad.toml"
 refused "$TMP/bad.toml:2: 'sample.nx' = -3 is out of range [0, 1000000]" run "$TMP/bad.toml" --out "$TMP/r1"
 [ ! -e "$TMP/r1" ] || fail "a refused case made its run directory"
+# --out naming a file: refused (exit 2), not a crash.
+: >"$TMP/afile"
+"$CRUMBLE" run "$SRC/examples/quick.toml" --out "$TMP/afile" >"$TMP/out" 2>"$TMP/err"
+rc=$?
+[ "$rc" -eq 2 ] || fail "--out FILE exited $rc, not 2: $(cat "$TMP/err")"
+grep -q "^error: cannot make the run directory '$TMP/afile': " "$TMP/err" || fail "--out FILE: '$(cat "$TMP/err")'"
 
 # No [[stage]]: compress, relax, fracture with the paper's values.
 printf '[sample]\nnx = 12\nny = 12\nseed = 3\n[output]\ntimeseries_every = 100\n' >"$TMP/nostage.toml"
