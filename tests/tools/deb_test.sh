@@ -24,14 +24,16 @@ deb="$TMP/crumble_${version}_${arch}.deb"
 [ "$(dpkg-deb -f "$deb" Architecture)" = "$arch" ] || fail "Architecture: $(dpkg-deb -f "$deb" Architecture)"
 depends=$(dpkg-deb -f "$deb" Depends)
 echo "Depends: $depends"
-# One package per library the build links (Debian 12 names), each with a version bound.
-for pkg in libc6 libstdc++6 libgcc-s1 libgomp1 libfmt9 libcairo2 libxxhash0 libvoro++1 libopenmpi3 python3 python3-numpy; do
-  echo ", $depends," | grep -Eq ", $pkg( \([^)]*\))?," || fail "Depends lacks $pkg: $depends"
+names=$(echo "$depends" | tr ',' '\n' | sed 's/(.*)//; s/|.*//; s/ //g')
+# One package per library the build links (Debian 12 names).
+for pkg in libc6 libstdc++6 libgcc-s1 libgomp1 libfmt9 libcairo2 libxxhash0 libvoro++1 libtomlplusplus3 libopenmpi3 \
+           python3 python3-numpy; do
+  grep -qxF "$pkg" <<<"$names" || fail "Depends lacks $pkg: $depends"
 done
 echo ", $depends," | grep -Eq ", libc6 \(>= [0-9.]+\)," || fail "libc6 without a version bound: $depends"
 # Every Depends entry is an installable package name (apt-get install ./crumble_*.deb resolves them).
 if command -v apt-cache >/dev/null; then
-  for pkg in $(echo "$depends" | tr ',' '\n' | sed 's/(.*)//; s/|.*//; s/ //g'); do
+  for pkg in $names; do
     apt-cache show "$pkg" >/dev/null 2>&1 || fail "Depends names $pkg, which apt does not know"
   done
 fi
@@ -47,7 +49,7 @@ if [ "$PYMODULE" = ON ]; then
   grep -qxF ./usr/lib/python3/dist-packages/crumble/__init__.py "$TMP/files" || fail "the package lacks the Python package"
   grep -Eq '^\./usr/lib/python3/dist-packages/crumble/_crumble\..*\.so$' "$TMP/files" || fail "the package lacks _crumble*.so"
 fi
-bad=$(grep -Ev '^\./usr/(bin|lib/python3/dist-packages|share/(crumble|man|doc))(/|$)|^\./$|^\./usr/$|^\./usr/(lib|share)/$' "$TMP/files" | head -3)
+bad=$(grep -v '/$' "$TMP/files" | grep -Ev '^\./usr/(bin|lib/python3/dist-packages|share/(crumble|man))/' | head -3)
 [ -z "$bad" ] || fail "files outside the expected folders: $bad"
 bad=$(grep '^\./usr/share/crumble/docs/' "$TMP/files" | grep -v '/$' | grep -v '\.md$' | head -3)
 [ -z "$bad" ] || fail "docs beyond Markdown: $bad"
