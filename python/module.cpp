@@ -23,7 +23,9 @@
 #include "analysis/packing_measures.hpp"
 #include "analysis/rigidity.hpp"
 #include "app/commands.hpp"
+#include "core/version.hpp"
 #include "io/config.hpp"
+#include "io/run_lock.hpp"
 #include "protocol/experiment.hpp"
 #include "protocol/validate.hpp"
 
@@ -86,6 +88,7 @@ py::dict values_dict(const std::map<std::string, ParamValue>& m) {
 // ---- experiment -------------------------------------------------------------
 // Owns what Experiment refers to (the parameter set and the log) at fixed addresses.
 struct PyExperiment {
+  std::unique_ptr<RunDirLock> lock;  // new runs and resumes: one writer per run directory (released last)
   std::unique_ptr<ParamSet> ps;
   std::unique_ptr<Log> log;
   std::unique_ptr<Experiment> x;
@@ -100,14 +103,17 @@ std::unique_ptr<PyExperiment> make_experiment(const ParamSet& ps, const std::str
   h->out = out;
   if (mode == "new") {
     validate_case(*h->ps);
-    if (fs::exists(out) && !fs::is_empty(out) && !force)
+    h->lock = std::make_unique<RunDirLock>(out);
+    if (!run_dir_is_empty(out) && !force)
       throw ConfigError(fmt::format("run directory '{}' exists; pass force=True to overwrite it, or use "
                                     "crumble.resume('{}') to continue it", out, out));
     start_run_dir(*h->ps, out, force);
+  } else if (mode == "resume") {
+    h->lock = std::make_unique<RunDirLock>(out);
   }
   h->log = std::make_unique<Log>((fs::path(out) / "log.txt").string(), quiet);
   if (mode == "new") {
-    h->log->info("crumble {} run (Python) -> {}", CRUMBLE_VERSION, out);
+    h->log->info("crumble {} run (Python) -> {}", version_text(), out);
     h->x = std::make_unique<Experiment>(*h->ps, out, *h->log);
   } else if (mode == "resume") {
     h->x = std::make_unique<Experiment>(Experiment::resume(*h->ps, out, *h->log));
@@ -161,6 +167,7 @@ py::dict cracks_dict(const CrackResult& r) {
 PYBIND11_MODULE(_crumble, m) {
   m.doc() = "crumble: 2D DEM of adhesive powders (C++ core); use the `crumble` package";
   m.attr("__version__") = CRUMBLE_VERSION;
+  m.attr("__commit__") = build_commit();
   py::register_exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
 
   // ---- parameters

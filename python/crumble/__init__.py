@@ -21,7 +21,7 @@ import re
 import numpy as np
 
 from . import _crumble
-from ._crumble import ConfigError, __version__  # noqa: F401
+from ._crumble import ConfigError, __commit__, __version__  # noqa: F401
 from ._crumble import (box_count as _box_count, coordination_numbers, fit_breakpoint,  # noqa: F401
                        fit_line, free_area_fraction, initial_modulus, kink_or_smooth, measure_packing,
                        nonaffine_motion, parameter_table)
@@ -128,7 +128,8 @@ def _dict_to_toml(d):
 def from_dict(d, base_dir="."):
     """A case from a dict with the keys of a case file: {"sample": {"nx": 12}, "stage":
     [{"type": "compress"}, ...]} (dotted keys like "sample.nx" work too). Relative paths
-    (particles.file) are taken from base_dir. Errors name the key as for a file."""
+    (particles.file) are taken from base_dir. Without "stage": the paper's compress, relax
+    and fracture with their defaults. Errors name the key as for a file."""
     try:
         return Params(_crumble.parse_config(_dict_to_toml(d), "<dict>", os.fspath(base_dir)), "dict")
     except ConfigError as e:

@@ -1,13 +1,16 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
 #include "analysis/prefracture_damage.hpp"
+#include "core/version.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
+#include "io/run_lock.hpp"
 #include "neighbor/contact_list.hpp"
 #include "protocol/experiment.hpp"
 
@@ -61,9 +64,11 @@ int analyze_command(const std::string& dir, const std::vector<std::string>& sets
   ParamSet ps;
   std::string reference_checkpoint;  // non-empty: the initial network is read from it ...
   std::vector<IdPair> reference;     // ... and is this
+  std::optional<RunDirLock> lock;    // it rewrites summary.json and the maps: one writer
   try {
     const auto cfg = fs::path(dir) / "config.toml";
     if (!fs::exists(cfg)) throw ConfigError(fmt::format("{}: no config.toml (not a run directory)", dir));
+    lock.emplace(dir);
     if (!fs::exists(fs::path(dir) / "checkpoint_end_fracture.bin"))
       throw ConfigError(fmt::format("{}: no checkpoint_end_fracture.bin; the fracture stage has not finished", dir));
     ps = load_config(cfg.string());
@@ -94,7 +99,7 @@ int analyze_command(const std::string& dir, const std::vector<std::string>& sets
   }
   try {
     Log log((fs::path(dir) / "log.txt").string());
-    log.info("crumble {} analyze {}{}", CRUMBLE_VERSION, dir, sets.empty() ? "" : fmt::format(" --set {}", fmt::join(sets, " --set ")));
+    log.info("crumble {} analyze {}{}", version_text(), dir, sets.empty() ? "" : fmt::format(" --set {}", fmt::join(sets, " --set ")));
     auto x = Experiment::load(ps, dir, "checkpoint_end_fracture.bin", log);
     if (!reference_checkpoint.empty()) {
       x.set_initial_contacts(std::move(reference));

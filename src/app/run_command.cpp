@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -9,8 +10,10 @@
 
 #include "app/commands.hpp"
 #include "core/stop_request.hpp"
+#include "core/version.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
+#include "io/run_lock.hpp"
 #include "protocol/experiment.hpp"
 #include "protocol/resources.hpp"
 #include "protocol/validate.hpp"
@@ -20,7 +23,7 @@ namespace crumble {
 namespace fs = std::filesystem;
 
 void start_run_dir(const ParamSet& ps, const std::string& out, bool force) {
-  if (force && fs::exists(out)) fs::remove_all(out);
+  if (force && fs::exists(out)) clear_run_dir(out);  // the lock file stays: the caller holds it
   fs::create_directories(out);
   // The resolved set; relative paths in it are kept relative to the case file.
   ParamSet resolved = ps;
@@ -167,6 +170,7 @@ int run_command(const RunOptions& o) {
   std::size_t first_open = 0;    // --from: the first stage still to run from its start
   std::vector<std::pair<double, std::string>> snapshots;
   std::vector<StageRecord> done;  // --from: the stages done in the checkpoint
+  std::optional<RunDirLock> lock;  // held until the run ends: one writer per run directory
   try {
     if (o.previous && !resuming) throw ConfigError("--previous goes with --resume DIR");
     if (branching) {
@@ -190,11 +194,13 @@ int run_command(const RunOptions& o) {
       branch_step = x.state().stage;
       snapshots = x.snapshots();
       done = x.state().done;
-      if (fs::exists(out) && !fs::is_empty(out) && !o.force)
+      lock.emplace(out);
+      if (!run_dir_is_empty(out) && !o.force)
         throw ConfigError(fmt::format("run directory '{}' exists; use --force to overwrite it, or --out DIR", out));
     } else if (resuming) {
       const auto cfg = fs::path(out) / "config.toml";
       if (!fs::exists(cfg)) throw ConfigError(fmt::format("--resume {}: no config.toml there (not a run directory)", out));
+      lock.emplace(out);
       if (!fs::exists(fs::path(out) / "checkpoint.bin") && !fs::exists(fs::path(out) / "checkpoint.prev.bin"))
         throw ConfigError(fmt::format("--resume {}: no checkpoint.bin yet; start the run again with --force", out));
       if (!o.sets.empty()) throw ConfigError("--set cannot change a run being resumed");
@@ -205,7 +211,8 @@ int run_command(const RunOptions& o) {
       ps = load_config(o.case_file);
       for (const auto& s : o.sets) apply_override(ps, s);
       validate_case(ps);
-      if (fs::exists(out) && !fs::is_empty(out) && !o.force)
+      lock.emplace(out);
+      if (!run_dir_is_empty(out) && !o.force)
         throw ConfigError(fmt::format("run directory '{}' exists; use --force to overwrite it, --resume {} to continue "
                                       "it, or --out DIR", out, out));
     }
@@ -220,7 +227,7 @@ int run_command(const RunOptions& o) {
     if (!resuming) start_run_dir(ps, out, o.force);
     if (branching) seed_branch(fs::path(o.from).parent_path(), o.from, out, snapshots, done);
     Log log((fs::path(out) / "log.txt").string());
-    log.info("crumble {} {} {} -> {}", CRUMBLE_VERSION, resuming ? "resume" : branching ? "run --from" : "run",
+    log.info("crumble {} {} {} -> {}", version_text(), resuming ? "resume" : branching ? "run --from" : "run",
              resuming ? out : branching ? o.from : o.case_file, out);
     if (!resuming) log.info("{}", describe_estimate(estimate_run(ps, omp_get_max_threads())));
     int rc = 0;
