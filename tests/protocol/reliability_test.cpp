@@ -66,14 +66,15 @@ snapshot_every = 5000
 
 fs::path scratch(const std::string& name) { return crumble::test::scratch_dir("crumble_rel", name); }
 
-// Every output file but the log and the checkpoints (which hold wall-clock times), with
+// Every output file but the log, the checkpoints (which hold wall-clock times) and the
+// one-writer lock (the writer's pid), with
 // the wall-clock fields of summary.json blanked.
 std::map<std::string, std::string> outputs(const fs::path& dir) {
   std::map<std::string, std::string> m;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
     if (!e.is_regular_file()) continue;
     const std::string rel = fs::relative(e.path(), dir).string();
-    if (rel == "log.txt" || rel == "config.toml" || e.path().extension() == ".bin") continue;
+    if (rel == "log.txt" || rel == "config.toml" || rel == ".lock" || e.path().extension() == ".bin") continue;
     std::string text = slurp(e.path());
     if (rel == "summary.json") text = std::regex_replace(text, std::regex("\"wall_seconds\": [^,\\n}]*"), "\"wall_seconds\": -");
     m[rel] = text;
@@ -81,11 +82,12 @@ std::map<std::string, std::string> outputs(const fs::path& dir) {
   return m;
 }
 
-// Every file of a directory with its content (to see that nothing changed).
+// Every file of a directory with its content (to see that nothing changed), but the
+// one-writer lock (io/run_lock.hpp), which each writer's attempt takes.
 std::map<std::string, std::string> everything(const fs::path& dir) {
   std::map<std::string, std::string> m;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) m[fs::relative(e.path(), dir).string()] = slurp(e.path());
+    if (e.is_regular_file() && e.path().filename() != ".lock") m[fs::relative(e.path(), dir).string()] = slurp(e.path());
   return m;
 }
 
