@@ -52,6 +52,10 @@ project=${pkgver%%+*}
 got=$("$P/bin/crumble" --version) || fail "crumble --version failed"
 [ "$got" = "crumble $project (commit $commit)" ] || fail "--version printed '$got', expected 'crumble $project (commit $commit)'"
 
+# The sanitizers' options (the asan preset's suppressions) survive the clean environment.
+san=()
+for v in ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS; do [ -n "${!v:-}" ] && san+=("$v=${!v}"); done
+
 # --- a tiny case, run by the installed binary from outside the trees ----------
 W="$TMP/work"
 mkdir -p "$W"
@@ -60,7 +64,7 @@ case "$PWD" in "$SRC"*|"$BUILD"*) fail "work directory $PWD is inside the tree" 
 tiny=(--set sample.nx=12 --set sample.ny=12 --set sample.delta=1.0 --set sample.seed=3
       --set stage.compress.check_every=500 --set stage.relax.cycles=0.25 --set stage.fracture.max_strain=0.15
       --set output.timeseries_every=100)
-env -i PATH=/usr/bin:/bin HOME="$TMP" OMP_NUM_THREADS=1 "$P/bin/crumble" run "$P/share/crumble/examples/quick.toml" \
+env -i PATH=/usr/bin:/bin HOME="$TMP" "${san[@]}" OMP_NUM_THREADS=1 "$P/bin/crumble" run "$P/share/crumble/examples/quick.toml" \
     "${tiny[@]}" --threads 1 >"$W/run.out" 2>&1 || { cat "$W/run.out"; fail "installed crumble run failed"; }
 R="$W/runs/quick"   # the default run directory, relative to the working directory
 [ -f "$R/summary.json" ] || fail "no $R/summary.json"
@@ -102,7 +106,7 @@ seeds = [1]
 threads_per_run = 1
 parallel = 1
 TOML
-env -i PATH=/usr/bin:/bin HOME="$TMP" "$P/bin/crumble" sweep "$W/sweep.toml" >"$W/sweep.out" 2>&1 ||
+env -i PATH=/usr/bin:/bin HOME="$TMP" "${san[@]}" "$P/bin/crumble" sweep "$W/sweep.toml" >"$W/sweep.out" 2>&1 ||
   { cat "$W/sweep.out"; fail "installed crumble sweep failed"; }
 [ "$(tail -n +2 "$W/sw/sweep.csv" | grep -c ',done,')" -eq 3 ] || fail "sweep.csv: not 3 runs done: $(cat "$W/sw/sweep.csv")"
 [ -s "$W/sw/figures/fig4_fractal_dimension.png" ] || { cat "$W/sweep.out"; fail "no figures from the installed figures.py"; }
@@ -115,7 +119,7 @@ if [ "$PYMODULE" != "ON" ]; then
 fi
 SITE="$P/lib/python3/dist-packages"
 ls "$SITE"/crumble/_crumble*.so >/dev/null 2>&1 || fail "no _crumble*.so in $SITE/crumble"
-env -i PATH=/usr/bin:/bin HOME="$TMP" PYTHONPATH="$SITE" OMP_NUM_THREADS=1 "$PY" - "$SITE" "$project" "$commit" "$W/py" <<'PYEOF' ||
+env -i PATH=/usr/bin:/bin HOME="$TMP" "${san[@]}" PYTHONPATH="$SITE" OMP_NUM_THREADS=1 "$PY" - "$SITE" "$project" "$commit" "$W/py" <<'PYEOF' ||
 import json, os, sys
 site, project, commit, out = sys.argv[1:]
 import crumble
