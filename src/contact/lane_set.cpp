@@ -8,8 +8,9 @@
 #include <stdexcept>
 #include <random>
 #include <string>
-#include <type_traits>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "contact/pair_block.hpp"
 #include "integrate/kick.hpp"
@@ -105,16 +106,20 @@ KickFn kick_fn(bool drift) {
 }
 
 namespace {
-std::string& sums_reason() {
-  static std::string r;
-  return r;
+// The lane set's own sums (one powder at a time for the scalar set).
+SumFn lanes_sum_fn() {
+  switch (lane_set()) {
+    case LaneSet::AVX512: return pick_sum_avx512();
+    case LaneSet::AVX2: return pick_sum_avx2();
+    default: return pick_sum_scalar();
+  }
 }
 
 // Best of 7 times of the sums of a list like a sorted packing's (16,384 powders, 0 to 6
 // pairs a side, the pairs as j among the hundred powders before), in microseconds.
 double time_sums(SumFn fn) {
   constexpr std::size_t n = 16384;
-  static const auto data = [] {
+  static auto data = [] {
     struct D {
       std::vector<std::uint32_t> is{0}, js{0}, jp;
       std::vector<double> f, r, out;
@@ -139,9 +144,9 @@ double time_sums(SumFn fn) {
     d.out.assign(3 * n, 0.0);
     return d;
   }();
-  auto& d = const_cast<std::remove_const_t<decltype(data)>&>(data);
-  const SumData g{d.is.data(), d.js.data(), d.jp.data(), d.f.data(), d.f.data(), d.f.data(), d.r.data(),
-                  d.out.data(), d.out.data() + n, d.out.data() + 2 * n};
+  const SumData g{data.is.data(), data.js.data(), data.jp.data(),  data.f.data(),
+                  data.f.data(),  data.f.data(),  data.r.data(),   data.out.data(),
+                  data.out.data() + n, data.out.data() + 2 * n};
   double best = 1e300;
   for (int rep = 0; rep < 8; ++rep) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -152,62 +157,40 @@ double time_sums(SumFn fn) {
   return best;
 }
 
+struct Sums {
+  SumVariant variant;
+  std::string reason;  // for the log: which, and why
+};
+
 // Both variants give the same bits, so the faster one on this CPU is picked by timing them
 // (about 20 ms, once per process): gathers are fast on some CPUs (AMD Zen 5, some Xeons)
 // and slow on others (a Skylake-SP Xeon: the sums one powder at a time made a 48 x 48 run
 // 1.3-1.7 times faster; docs/performance.md, "The force sums").
-SumVariant initial_sums() {
-  const char* want = std::getenv("CRUMBLE_SUMS");
-  if (want != nullptr && std::string(want) == "lanes") {
-    sums_reason() = "lanes (CRUMBLE_SUMS)";
-    return SumVariant::Lanes;
-  }
-  if (want != nullptr && std::string(want) == "scalar") {
-    sums_reason() = "scalar (CRUMBLE_SUMS)";
-    return SumVariant::Scalar;
-  }
-  if (want != nullptr && *want != '\0')
-    std::fprintf(stderr, "crumble: CRUMBLE_SUMS=%s: the sums are \"lanes\" or \"scalar\"; timing both\n", want);
-  SumFn lanes = nullptr;
-  switch (lane_set()) {
-    case LaneSet::AVX512: lanes = pick_sum_avx512(); break;
-    case LaneSet::AVX2: lanes = pick_sum_avx2(); break;
-    default: break;
-  }
-  if (lanes == nullptr) {
-    sums_reason() = "scalar (the scalar lane set)";
-    return SumVariant::Scalar;
-  }
-  const double tl = time_sums(lanes), ts = time_sums(pick_sum_scalar());
+Sums initial_sums() {
+  const std::string want = std::getenv("CRUMBLE_SUMS") != nullptr ? std::getenv("CRUMBLE_SUMS") : "";
+  if (want == "lanes") return {SumVariant::Lanes, "lanes (CRUMBLE_SUMS)"};
+  if (want == "scalar") return {SumVariant::Scalar, "scalar (CRUMBLE_SUMS)"};
+  if (!want.empty())
+    std::fprintf(stderr, "crumble: CRUMBLE_SUMS=%s: the sums are \"lanes\" or \"scalar\"; timing both\n",
+                 want.c_str());
+  if (lane_set() == LaneSet::Scalar) return {SumVariant::Scalar, "scalar (the scalar lane set)"};
+  const double tl = time_sums(lanes_sum_fn()), ts = time_sums(pick_sum_scalar());
   const SumVariant v = ts < tl ? SumVariant::Scalar : SumVariant::Lanes;
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "%s (timed on this CPU: %.0f us one powder at a time, %.0f us in lanes)",
-                v == SumVariant::Scalar ? "scalar" : "lanes", ts, tl);
-  sums_reason() = buf;
-  return v;
+  return {v, fmt::format("{} (timed on this CPU: {:.0f} us one powder at a time, {:.0f} us in lanes)",
+                         sum_variant_name(v), ts, tl)};
 }
-SumVariant& current_sums() {
-  static SumVariant v = initial_sums();
-  return v;
+Sums& current_sums() {
+  static Sums s = initial_sums();
+  return s;
 }
 }  // namespace
 
-std::string sum_variant_reason() {
-  current_sums();
-  return sums_reason();
-}
-SumVariant sum_variant() { return current_sums(); }
-void set_sum_variant(SumVariant v) { current_sums() = v; }
+std::string sum_variant_reason() { return current_sums().reason; }
+SumVariant sum_variant() { return current_sums().variant; }
+void set_sum_variant(SumVariant v) { current_sums().variant = v; }
 std::string sum_variant_name(SumVariant v) { return v == SumVariant::Scalar ? "scalar" : "lanes"; }
 
-SumFn sum_fn() {
-  if (sum_variant() == SumVariant::Scalar) return pick_sum_scalar();
-  switch (lane_set()) {
-    case LaneSet::AVX512: return pick_sum_avx512();
-    case LaneSet::AVX2: return pick_sum_avx2();
-    default: return pick_sum_scalar();
-  }
-}
+SumFn sum_fn() { return sum_variant() == SumVariant::Scalar ? pick_sum_scalar() : lanes_sum_fn(); }
 
 PassFn pass_fn(bool ahead) {
   switch (lane_set()) {
