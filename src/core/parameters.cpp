@@ -163,8 +163,9 @@ std::vector<ParamSpec> make_table() {
              "after rest without adhesion: adhesion on (contact.chi) and the packing brought to rest again under P_e, "
              "in the compression's own mode, or with the height and the periodic width both free (isotropic); none: adhesion comes "
              "with the next stage (docs/fidelity.md, the sample whole before the fracture)"),
-      real("stage.compress.settle_ramp", "s", "0.0", 0.0, 1e3,
-           "settle: chi raised from 0 to contact.chi over this much time (0: at once)"),
+      {"stage.compress.settle_ramp", ParamKind::RealOrAuto, "s", "0.0", 0.0, 1e3, {},
+       "settle: chi raised from 0 to contact.chi over this much time (0: at once); auto: the time the remap takes to follow "
+       "a shrinking of chi % of the height at its top speed, chi/100 H / (settle_gain affine_speed)"},
       real("stage.compress.settle_gain", "-", "0.05", 0.0, 1.0,
            "settle, affine and isotropic remaps: their rate per pressure error, a fraction of the compression's (the "
            "adhesive contacts at overlap d0 are stiffer; at 1 the loop rings)", true),

@@ -17,7 +17,8 @@ namespace crumble {
 // 4: the fracture's saturation counts and strain, stage rebuild counts (2 and 3 still read).
 // 5: the compression's mode (piston, affine, isotropic) and horizontal rate (2-4 still read).
 // 6: the formed network and the damage before the fracture; the compression's settle phase (2-5 still read).
-inline constexpr std::uint32_t checkpoint_format_version = 6;
+// 7: the settle ramp's time, fixed at its start (2-6 still read).
+inline constexpr std::uint32_t checkpoint_format_version = 7;
 inline constexpr std::size_t checkpoint_header_size = 24;
 
 struct CheckpointError : std::runtime_error {

@@ -293,12 +293,35 @@ TEST(Compress, SettleNeedsAnAdhesionFreeCompression) {
   EXPECT_THROW(validate_case(ps), ConfigError);
 }
 
+TEST(Compress, SettleRampAutoScalesWithTheHeight) {
+  // settle_ramp = "auto": chi/100 H / (settle_gain affine_speed) with the height H at the
+  // settle's start, and chi rises linearly over it (chi 2, gain 0.5, affine_speed 0.1 m/s).
+  const std::vector<std::string> s = {"stage.compress.adhesion=false", "stage.compress.settle=\"isotropic\"",
+                                      "stage.compress.settle_ramp=\"auto\"", "stage.compress.settle_gain=0.5"};
+  InProcess r("settle_auto", s);
+  while (r.x->state().formed.empty()) ASSERT_EQ(r.x->run(500), 0);
+  const auto log = slurp(r.dir / "log.txt");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(height ([0-9.e-]+) m; adhesion on \(chi = 2% over ([0-9.e-]+) s\))")))
+      << log;
+  const double H = std::stod(m[1].str()), ramp = std::stod(m[2].str());
+  EXPECT_NEAR(ramp, 0.02 * H / (0.5 * 0.1), 1e-3 * ramp);
+  const auto& e = r.x->engine();
+  const double dt = e.set.dt;
+  const auto steps = static_cast<std::int64_t>(0.5 * ramp / dt);  // halfway up the ramp
+  ASSERT_EQ(r.x->run(steps), 0);
+  // The settle began within the last run(500) (a check step): chi is between these.
+  EXPECT_GE(r.x->engine().cp.chi, 2.0 * static_cast<double>(steps - 1) * dt / ramp);
+  EXPECT_LE(r.x->engine().cp.chi, 2.0 * static_cast<double>(steps + 1000) * dt / ramp);
+  EXPECT_LT(r.x->engine().cp.chi, 1.2);
+}
+
 TEST(Compress, SettleContinuesExactlyFromACheckpointInsideIt) {
   // The settle with a ramp: cut after the adhesion came on, resumed, the same end bit for bit.
   // Each phase is cut by a time limit of 3 ms (about 55,000 steps; the settle's rest at gain
   // 0.05 would take 16 times longer), which a resume must also keep.
   const std::vector<std::string> s = {"stage.compress.adhesion=false", "stage.compress.settle=\"isotropic\"",
-                                      "stage.compress.settle_ramp=2e-3", "stage.compress.max_time=3e-3"};
+                                      "stage.compress.settle_ramp=\"auto\"", "stage.compress.max_time=3e-3"};
   InProcess full("settle_full", s);
   ASSERT_EQ(full.x->run(), 0);
   fs::path dir;

@@ -36,6 +36,7 @@ void CompressStage::begin(StageContext& x, const StageConfig& sc) {
   settling_ = false;
   settle_step_ = 0;
   settle_f_ = -1.0;
+  settle_ramp_ = -1.0;
   restart_window(x);
   const double H0 = hi.y - e.walls.front().y;
   x.st.stage_total = time_limit_steps(x, sc);
@@ -52,8 +53,9 @@ void CompressStage::begin(StageContext& x, const StageConfig& sc) {
              settle_ == Settle::None
                  ? std::string()
                  : fmt::format("; then adhesion on (chi = {:g}%{}) and rest again, {}", x.ps.real("contact.chi"),
-                               sc.real("settle_ramp") > 0 ? fmt::format(", ramped over {:g} s", sc.real("settle_ramp"))
-                                                          : std::string(),
+                               sc.is_auto("settle_ramp")  ? std::string(", ramped over chi/100 H / (settle_gain affine_speed)")
+                               : sc.real("settle_ramp") > 0 ? fmt::format(", ramped over {:g} s", sc.real("settle_ramp"))
+                                                            : std::string(),
                                settle_ == Settle::Mode ? "in the compression's mode" : "height and width free (isotropic)"));
 }
 
@@ -81,8 +83,15 @@ void CompressStage::restart_window(const StageContext& x) {
   samples_ = windows_ = 0;
 }
 
+// The ramp's time: fixed at the settle's start (auto: from the height then); a settle
+// resumed from a format-6 checkpoint has none kept and takes the config's number.
+double CompressStage::settle_ramp_time(const StageConfig& sc) const {
+  if (settle_ramp_ >= 0.0) return settle_ramp_;
+  return sc.is_auto("settle_ramp") ? 0.0 : sc.real("settle_ramp");
+}
+
 void CompressStage::set_settle_chi(StageContext& x, const StageConfig& sc) {
-  const double ramp = sc.real("settle_ramp");
+  const double ramp = settle_ramp_time(sc);
   const double t = static_cast<double>(x.st.stage_step - settle_step_) * x.e.set.dt;
   const double f = ramp > 0 ? std::min(1.0, t / ramp) : 1.0;
   if (f == settle_f_) return;
@@ -108,13 +117,19 @@ void CompressStage::start_settle(StageContext& x, const StageConfig& sc, const s
   }
   settle_gain_ = sc.real("settle_gain");
   mode_->set_gain(settle_gain_);
+  // auto: the top follows a shrinking of chi % of the height H at its speed cap under
+  // the settle's gain (the remap's rate per pressure error, compress_affine.cpp).
+  const double H = e.walls.back().y - e.walls.front().y;
+  settle_ramp_ = sc.is_auto("settle_ramp")
+                     ? 0.01 * x.ps.real("contact.chi") * H / (settle_gain_ * sc.real("affine_speed"))
+                     : sc.real("settle_ramp");
   set_settle_chi(x, sc);
   restart_window(x);
   x.st.stage_total = x.st.stage_step + time_limit_steps(x, sc);
   x.log.info("compress: {} without adhesion, {} contacts, width {:.6g} m, height {:.6g} m; adhesion on (chi = {:g}%{}), "
              "{}, until at rest again (at most {:.4g} s more)",
              why, e.touching, e.box.lx(), e.walls.back().y - e.walls.front().y, x.ps.real("contact.chi"),
-             sc.real("settle_ramp") > 0 ? fmt::format(" over {:g} s", sc.real("settle_ramp")) : std::string(),
+             settle_ramp_ > 0 ? fmt::format(" over {:.4g} s", settle_ramp_) : std::string(),
              settle_ == Settle::Mode ? "in the compression's mode" : "height and width free (isotropic)",
              static_cast<double>(x.st.stage_total - x.st.stage_step) * e.set.dt);
 }
@@ -143,7 +158,7 @@ bool CompressStage::at_rest(StageContext& x, const StageConfig& sc, std::string&
 bool CompressStage::done(StageContext& x, const StageConfig& sc, std::string& reason) {
   auto& e = x.e;
   const auto k = x.st.stage_step;
-  const bool ramping = settling_ && static_cast<double>(k - settle_step_) * e.set.dt < sc.real("settle_ramp");
+  const bool ramping = settling_ && static_cast<double>(k - settle_step_) * e.set.dt < settle_ramp_time(sc);
   if (k > 0 && k % sc.integer("check_every") == 0 && at_rest(x, sc, reason) && !ramping) {
     if (settle_ == Settle::None || settling_) return true;
     start_settle(x, sc, reason);
@@ -241,6 +256,7 @@ void CompressStage::save(BinaryWriter& w) const {
   w.put(settling_);
   w.put(settle_step_);
   w.put(settle_gain_);
+  w.put(settle_ramp_);
 }
 
 void CompressStage::load(BinaryReader& r, std::uint32_t version) {
@@ -263,6 +279,7 @@ void CompressStage::load(BinaryReader& r, std::uint32_t version) {
     settle_gain_ = r.get<double>();
     if (settling_) mode_->set_gain(settle_gain_);
   }
+  settle_ramp_ = version >= 7 ? r.get<double>() : -1.0;
   settle_f_ = -1.0;  // the ramp sets chi again at the next step (the same value)
 }
 

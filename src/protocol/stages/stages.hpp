@@ -39,6 +39,7 @@ class CompressStage : public Stage {
   // rest criterion starts again (in the compression's mode, or in the isotropic one).
   void start_settle(StageContext& x, const StageConfig& sc, const std::string& why);
   void set_settle_chi(StageContext& x, const StageConfig& sc);
+  double settle_ramp_time(const StageConfig& sc) const;
   std::int64_t time_limit_steps(const StageContext& x, const StageConfig& sc) const;
   void restart_window(const StageContext& x);
   enum class Settle : std::uint8_t { None = 0, Mode = 1, Isotropic = 2 };
@@ -47,6 +48,7 @@ class CompressStage : public Stage {
   std::int64_t settle_step_ = 0;        // stage step at which it began
   double settle_f_ = -1.0;              // chi's share set last (the ramp), -1: none yet
   double settle_gain_ = 1.0;            // stage.compress.settle_gain, kept for a resumed settle
+  double settle_ramp_ = -1.0;           // the ramp's time in s (auto: set at the settle's start), -1: the config's
   std::uint8_t mode_id_ = 0;            // position in registered_compress_modes() of the mode now
   std::unique_ptr<CompressMode> mode_;  // how the top (and the sides) move
   // Motion criterion: positions averaged over a window (sampled every check_every steps),
