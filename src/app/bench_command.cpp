@@ -11,6 +11,8 @@
 #include "contact/pair_block.hpp"
 
 #include "app/commands.hpp"
+#include "core/host.hpp"
+#include "core/version.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "protocol/bench_system.hpp"
@@ -21,6 +23,19 @@ namespace crumble {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The host and the build, for every figure (docs/performance.md names them beside each).
+std::string host_json() {
+  const HostCpu& c = host_cpu();
+  std::string name;
+  for (char ch : c.name) {
+    if (ch == '"' || ch == '\\') name += '\\';
+    name += ch;
+  }
+  return fmt::format("\"cpu\": \"{}\", \"cpu_family\": {}, \"cpu_model\": {}, \"crumble_version\": \"{}\", "
+                     "\"crumble_commit\": \"{}\"",
+                     name, c.family, c.model, CRUMBLE_VERSION, build_commit());
+}
 
 // The steps of a real run: its checkpoint's next stage, in a scratch copy of the run
 // (the run directory is only read), with the outputs that are not the step turned off.
@@ -67,15 +82,16 @@ int bench_from(const BenchOptions& o) {
     if (o.json) {
       fmt::print("{{\"system\": \"from\", \"checkpoint\": \"{}\", \"stage\": \"{}\", \"particles\": {}, \"steps\": {}, "
                  "\"threads\": {}, \"seconds\": {:.6g}, \"ms_per_step\": {:.6g}, \"particle_steps_per_second\": {:.6g}, "
-                 "\"contacts\": {}, \"rebuilds\": {}, \"same_stage\": {}, \"lanes\": \"{}\"}}\n",
+                 "\"contacts\": {}, \"rebuilds\": {}, \"same_stage\": {}, \"lanes\": \"{}\", {}}}\n",
                  ck.string(), stage, e.p.size(), taken, threads, sec, 1e3 * sec / static_cast<double>(taken), pss,
-                 e.touching, e.rebuilds - r0, same_stage ? "true" : "false", lane_set_name(lane_set()));
+                 e.touching, e.rebuilds - r0, same_stage ? "true" : "false", lane_set_name(lane_set()), host_json());
     } else {
       fmt::print("crumble bench (from {}, stage {}): {} powders, {} steps, {} thread(s), pair loop with {} lanes\n",
                  ck.string(), stage, e.p.size(), taken, threads, lane_set_name(lane_set()));
       fmt::print("  {:.4g} s, {:.4g} ms/step, {:.4g} M particle-steps/s\n", sec,
                  1e3 * sec / static_cast<double>(taken), pss / 1e6);
       fmt::print("  contacts {}, list rebuilds {}\n", e.touching, e.rebuilds - r0);
+      fmt::print("  CPU {}, crumble {}\n", host_cpu().label(), version_text());
       if (!same_stage) fmt::print("  note: the stage ended within the timed steps; the rate mixes stages\n");
     }
     return 0;
@@ -131,14 +147,15 @@ int bench_command(const BenchOptions& o) {
     fmt::print(
         "{{\"system\": \"{}\", \"particles\": {}, \"steps\": {}, \"threads\": {}, \"chi\": {}, \"seconds\": {:.6g}, "
         "\"ms_per_step\": {:.6g}, \"particle_steps_per_second\": {:.6g}, \"contacts\": {}, \"pairs_listed\": {}, "
-        "\"rebuilds\": {}, \"lanes\": \"{}\", \"sums\": \"{}\"}}\n",
+        "\"rebuilds\": {}, \"lanes\": \"{}\", \"sums\": \"{}\", {}}}\n",
         o.system, e.p.size(), o.steps, threads, chi, sec, 1e3 * sec / o.steps, pss, e.touching, e.contacts().size(),
-        e.rebuilds - r0, lane_set_name(lane_set()), sum_variant_name(sum_variant()));
+        e.rebuilds - r0, lane_set_name(lane_set()), sum_variant_name(sum_variant()), host_json());
   } else {
     fmt::print("crumble bench ({}): {} powders, {} steps, chi = {}%, {} thread(s), pair loop with {} lanes, sums {}\n",
                o.system, e.p.size(), o.steps, chi, threads, lane_set_name(lane_set()), sum_variant_reason());
     fmt::print("  {:.4g} s, {:.4g} ms/step, {:.4g} M particle-steps/s\n", sec, 1e3 * sec / o.steps, pss / 1e6);
     fmt::print("  contacts {} (listed pairs {}), list rebuilds {}\n", e.touching, e.contacts().size(), e.rebuilds - r0);
+    fmt::print("  CPU {}, crumble {}\n", host_cpu().label(), version_text());
   }
   return 0;
 }

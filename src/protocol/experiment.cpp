@@ -26,6 +26,7 @@
 #include "io/snapshot.hpp"
 #include "io/trajectory_csv.hpp"
 #include "core/stop_request.hpp"
+#include "core/host.hpp"
 #include "core/version.hpp"
 #include "protocol/sample.hpp"
 #include "protocol/setup.hpp"
@@ -660,6 +661,7 @@ void Experiment::write_summary(double wall_total) {
   JsonObject j;
   j.str("crumble_version", CRUMBLE_VERSION)
       .str("crumble_commit", build_commit())
+      .str("host_cpu", host_cpu().label())
       .integer("particles", static_cast<std::int64_t>(e_.p.size()))
       .num("dt", e_.set.dt)
       .integer("steps", e_.step_count)
@@ -703,8 +705,8 @@ int Experiment::run(std::int64_t max_steps, bool one_stage) {
   }
   if (!announced_) {
     log_.info("{}", dt_reason);
-    log_.info("{} powders, {} thread(s), skin {:.3g} m, pair loop with {} lanes, sums {}", e_.p.size(),
-              omp_get_max_threads(), e_.set.skin, lane_set_name(lane_set()), sum_variant_reason());
+    log_.info("{} powders, {} thread(s), skin {:.3g} m, pair loop with {} lanes, sums {}; CPU {}", e_.p.size(),
+              omp_get_max_threads(), e_.set.skin, lane_set_name(lane_set()), sum_variant_reason(), host_cpu().label());
     announced_ = true;
   }
   std::int64_t taken = 0;  // steps in this call

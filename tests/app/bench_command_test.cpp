@@ -2,6 +2,9 @@
 // directory only read; errors name the checkpoint.
 #include <gtest/gtest.h>
 
+#include "core/host.hpp"
+#include "core/version.hpp"
+
 #include "support/shell.hpp"
 
 #include <filesystem>
@@ -42,6 +45,10 @@ TEST(BenchCommand, FromACheckpointTimesItsNextStageAndLeavesTheRun) {
   EXPECT_EQ(json_field(r.out, "particles"), "196") << r.out;
   EXPECT_EQ(json_field(r.out, "same_stage"), "true") << r.out;
   EXPECT_GT(std::stod(json_field(r.out, "particle_steps_per_second")), 0.0) << r.out;
+  // The host and the build beside the figure.
+  EXPECT_EQ(json_field(r.out, "cpu_family"), std::to_string(crumble::host_cpu().family)) << r.out;
+  EXPECT_EQ(json_field(r.out, "cpu"), "\"" + crumble::host_cpu().name + "\"") << r.out;
+  EXPECT_EQ(json_field(r.out, "crumble_commit"), std::string("\"") + crumble::build_commit() + "\"") << r.out;
   EXPECT_EQ(listing(run), before) << "the bench wrote into the run directory";
   // More steps than the stage has: it says that the rate mixes stages.
   const auto all = sh("bench --from " + (run / "checkpoint_end_compress.bin").string() +
