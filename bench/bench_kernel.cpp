@@ -118,7 +118,7 @@ BENCHMARK(BM_Rebuild)->Unit(benchmark::kMillisecond);
 // (contact/lanes.hpp): Arg 0 a square root, 1 a division, of 4,096 independent values
 // in L1 of the bench's magnitudes (r^2, overlaps). The pair law needs two of each per pair
 // (sqrt r^2, 1/r, sqrt d, the friction cap's division), so 2 (sqrt + div) is the
-// divider's floor per pair: docs/performance.md, "The tenth session".
+// divider's floor per pair: docs/performance.md, "The bounds that hold".
 // (GCC 12 warns that the undefined pass-through operand of _mm512_sqrt_pd "may be used
 // uninitialized", as in contact/pair_block.inc: it is not used.)
 #if defined(__GNUC__) && !defined(__clang__)

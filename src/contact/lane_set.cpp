@@ -165,7 +165,7 @@ struct Sums {
 // Both variants give the same bits, so the faster one on this CPU is picked by timing them
 // (about 20 ms, once per process): gathers are fast on some CPUs (AMD Zen 5, some Xeons)
 // and slow on others (a Skylake-SP Xeon: the sums one powder at a time made a 48 x 48 run
-// 1.3-1.7 times faster; docs/performance.md, "The force sums").
+// 1.3-1.7 times faster; docs/performance.md, "Intel Xeon Skylake-SP host").
 Sums initial_sums() {
   const std::string want = std::getenv("CRUMBLE_SUMS") != nullptr ? std::getenv("CRUMBLE_SUMS") : "";
   if (want == "lanes") return {SumVariant::Lanes, "lanes (CRUMBLE_SUMS)"};
