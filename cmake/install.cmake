@@ -13,7 +13,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/ DESTINATION ${CRUMBLE_SHARE_DI
         PATTERN "__pycache__" EXCLUDE)
 # The docs' Markdown only: their run data (CSV, PNG, tables of runs) stay in the repository.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CRUMBLE_SHARE_DIR}/docs FILES_MATCHING PATTERN "*.md")
-install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/ARCHITECTURE.md DESTINATION ${CRUMBLE_SHARE_DIR})
+install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/ARCHITECTURE.md ${PROJECT_SOURCE_DIR}/CHANGELOG.md DESTINATION ${CRUMBLE_SHARE_DIR})
 # `crumble sweep` draws its figures with this script, looked up beside the executable.
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/figures.py DESTINATION ${CRUMBLE_SHARE_DIR}/tools)
 

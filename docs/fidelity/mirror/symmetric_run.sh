@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The symmetric protocol (both layers driven at -+V_e/2, the gray held at its height in the
 # relaxation), relaxation and fracture to strain 0.03, from isotropic (equal sides) and
-# piston compressions. Binary of commit fc70354 (the engine of today's defaults).
+# piston compressions. Binary of commit fc70354 (the engine of the defaults when this ran).
 cd /work/main/runs/paper
 while pgrep -f "vmax1/run.sh" > /dev/null; do sleep 30; done
 exe=$PWD/crumble_fc70354.bin
