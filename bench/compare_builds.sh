@@ -5,7 +5,7 @@
 # Usage: bench/compare_builds.sh [options] OLD NEW
 #
 #   OLD, NEW        a crumble binary, or a git commit (any rev git understands), which is
-#                   built into $TMPDIR/crumble_builds/<sha> (release preset, target crumble;
+#                   built once into $TMPDIR/crumble_builds/<sha>/crumble (release preset;
 #                   with --callgrind, <sha>-portable: -DCRUMBLE_NATIVE=OFF, as valgrind
 #                   cannot run the AVX-512 code -march=native makes on such hosts)
 #   --rounds R      alternating rounds (default 6): OLD, NEW, OLD, NEW, ... per system
@@ -79,16 +79,18 @@ resolve() {  # a binary path, or a commit built once into the cache
   local flavour="" native=()
   if (( callgrind > 0 )); then flavour="-portable"; native=(-DCRUMBLE_NATIVE=OFF); fi
   local dir="${TMPDIR:-/tmp}/crumble_builds/$sha$flavour"
-  if [[ ! -x "$dir/build/release/crumble" ]]; then
-    say "building $a ($sha) in $dir"
-    rm -rf "$dir"
-    mkdir -p "$(dirname "$dir")"
-    git -C "$ROOT" worktree add --detach -f "$dir" "$sha" >&2
-    (cd "$dir" && cmake --preset release "${native[@]}" >&2 && cmake --build build/release --target crumble -j"$(nproc)" >&2)
-    git -C "$ROOT" worktree remove --force "$dir" 2>/dev/null || true  # the binary stays
+  if [[ ! -x "$dir/crumble" ]]; then
+    say "building $a ($sha) in $dir.src"
+    rm -rf "$dir" "$dir.src"
+    mkdir -p "$dir"
+    git -C "$ROOT" worktree add --detach -f "$dir.src" "$sha" >&2
+    (cd "$dir.src" && cmake --preset release "${native[@]}" >&2 &&
+      cmake --build build/release --target crumble -j"$(nproc)" >&2) &&
+      cp "$dir.src/build/release/crumble" "$dir/crumble"
+    git -C "$ROOT" worktree remove --force "$dir.src" 2>/dev/null || rm -rf "$dir.src"  # the binary is kept in $dir
   fi
-  [[ -x "$dir/build/release/crumble" ]] || die "the build of $a failed"
-  echo "$dir/build/release/crumble"
+  [[ -x "$dir/crumble" ]] || die "the build of $a failed"
+  echo "$dir/crumble"
 }
 OLD=$(resolve "${args[0]}")
 NEW=$(resolve "${args[1]}")

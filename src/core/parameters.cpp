@@ -159,14 +159,14 @@ std::vector<ParamSpec> make_table() {
        "safety limit on the stage's time; auto: 2 H0 / (wall_vmax or affine_speed)", true},
       integer("stage.compress.check_every", "steps", "1000", 1, 1e9, "rest criteria checked every N steps (the motion window)"),
       flag("stage.compress.adhesion", "false", "adhesion on during this stage (off by default: docs/fidelity.md)"),
-      choice("stage.compress.settle", "\"none\"", {"none", "mode", "isotropic"},
+      choice("stage.compress.settle", "\"isotropic\"", {"none", "mode", "isotropic"},
              "after rest without adhesion: adhesion on (contact.chi) and the packing brought to rest again under P_e, "
              "in the compression's own mode, or with the height and the periodic width both free (isotropic); none: adhesion comes "
-             "with the next stage (docs/fidelity.md, the sample whole before the fracture)"),
-      {"stage.compress.settle_ramp", ParamKind::RealOrAuto, "s", "0.0", 0.0, 1e3, {},
+             "with the next stage; skipped when stage.compress.adhesion = true or contact.chi = 0 (docs/fidelity.md, the sample whole before the fracture)"),
+      {"stage.compress.settle_ramp", ParamKind::RealOrAuto, "s", "\"auto\"", 0.0, 1e3, {},
        "settle: chi raised from 0 to contact.chi over this much time (0: at once); auto: the time the remap takes to follow "
        "a shrinking of chi % of the height at its top speed, chi/100 H / (settle_gain affine_speed)"},
-      real("stage.compress.settle_gain", "-", "0.05", 0.0, 1.0,
+      real("stage.compress.settle_gain", "-", "0.5", 0.0, 1.0,
            "settle, affine and isotropic remaps: their rate per pressure error, a fraction of the compression's (the "
            "adhesive contacts at overlap d0 are stiffer; at 1 the loop rings)", true),
       // stage 3: relaxation by oscillating shear under P_0 (Fig. 2 (2))

@@ -344,7 +344,8 @@ void Experiment::timeseries_row(const StageConfig& sc) {
   if (fresh)
     f << "step,time,stage,strain,gray_dx,gray_dy,wall_y,shear_force,normal_force,kinetic_energy,contacts,"
          "broken_contacts,coordination\n";
-  const bool wall = !e_.walls.empty() && e_.walls.back().movable;
+  // The top wall: a piston's, or the one an affine or isotropic compression (or the settle) moves.
+  const bool wall = !e_.walls.empty() && (e_.walls.back().movable || sc.type == "compress");
   const double normal = wall ? e_.walls.back().contact_force : e_.rigid.fy;
   const auto ke = e_.kinetic_energy();
   f << fmt::format("{},{:.10g},{},{:.8g},{:.8g},{:.8g},{:.10g},{:.8g},{:.8g},{:.8g},{},{},{:.6g}\n", e_.step_count,

@@ -105,11 +105,6 @@ void validate_case(const ParamSet& ps) {
       throw ConfigError("stage 'compress' needs the paper's grid sample: set sample.nx and sample.ny (a case without "
                         "[[stage]] runs the paper's compress, relax and fracture; a particle file needs its own [[stage]] list)");
     if (st.type == "relax" || st.type == "fracture") has_layers = true;
-    if (st.type == "compress" && st.text("settle") != "none" && st.flag("adhesion"))
-      throw ConfigError(fmt::format("stage.compress.settle = \"{}\" brings adhesion in after an adhesion-free "
-                                    "compression, but stage.compress.adhesion = true: set one of them (settle = "
-                                    "\"none\" or adhesion = false)",
-                                    st.text("settle")));
     if (st.type == "fracture" && st.real("saturation_strain") < st.real("saturation_every"))
       throw ConfigError(fmt::format("stage.fracture.saturation_strain = {:g} is shorter than stage.fracture.saturation_every "
                                     "= {:g}: the crack powders must be counted at least twice over the window",

@@ -287,10 +287,22 @@ TEST(Compress, SettleShrinksTheCrystalToOverlapD0UnderPe) {
   EXPECT_NE(slurp(pis.dir / "log.txt").find("without adhesion"), std::string::npos);
 }
 
-TEST(Compress, SettleNeedsAnAdhesionFreeCompression) {
-  ParamSet ps = parse_config(compress_case, "case.toml", ".");
-  apply_override(ps, "stage.compress.settle=\"isotropic\"");
-  EXPECT_THROW(validate_case(ps), ConfigError);
+TEST(Compress, SettleIsSkippedWhereAdhesionAlreadyActsOrThereIsNone) {
+  // The default settle has nothing to do with adhesion through the compression, or chi = 0.
+  for (const char* extra : {"stage.compress.adhesion=true", "contact.chi=0.0"}) {
+    const bool chi0 = extra[0] == 'c';
+    InProcess r(std::string("settle_skip_") + (chi0 ? "chi0" : "adhesion"),
+                {"stage.compress.settle=\"isotropic\"", extra, chi0 ? "stage.compress.adhesion=false" : extra});
+    EXPECT_NO_THROW(validate_case(r.ps));
+    ASSERT_EQ(r.x->run(1), 0);
+    const auto log = slurp(r.dir / "log.txt");
+    const std::string why = chi0 ? "contact.chi = 0" : "stage.compress.adhesion = true";
+    EXPECT_NE(log.find("; no settle (" + why + ")"), std::string::npos) << log;
+  }
+  // With adhesion off and chi > 0 it is announced.
+  InProcess on("settle_on", {"stage.compress.adhesion=false"});
+  ASSERT_EQ(on.x->run(1), 0);
+  EXPECT_NE(slurp(on.dir / "log.txt").find("then adhesion on (chi = 2%, ramped over chi/100 H"), std::string::npos);
 }
 
 TEST(Compress, SettleRampAutoScalesWithTheHeight) {

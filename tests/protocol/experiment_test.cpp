@@ -469,7 +469,9 @@ TEST(Experiment, FractureSaturationEndIsTheFirstSaturatedProgressRow) {
   const std::vector<std::string> common = {"analysis.progress_strain=0.005", "stage.fracture.saturation_every=0.005",
                                            "stage.fracture.saturation_strain=0.015",
                                            "stage.fracture.saturation_growth=0.05", "stage.fracture.max_strain=0.1",
-                                           "stage.fracture.hold_strain=10"};  // the drop can never hold
+                                           "stage.fracture.hold_strain=10",  // the drop can never hold
+                                           // adhesion from the relaxation on: the small sample's cracks saturate by 0.1
+                                           "stage.compress.settle=\"none\""};
   auto with = [&](const std::string& end) {
     auto s = common;
     s.push_back("stage.fracture.end=\"" + end + "\"");
@@ -513,7 +515,7 @@ TEST(Experiment, SaturationCountsSurviveAStopAndResume) {
   const std::vector<std::string> sets = {"analysis.progress_strain=0.005", "stage.fracture.saturation_every=0.005",
                                          "stage.fracture.saturation_strain=0.015",
                                          "stage.fracture.saturation_growth=0.05", "stage.fracture.max_strain=0.1",
-                                         "stage.fracture.end=\"saturation\""};
+                                         "stage.fracture.end=\"saturation\"", "stage.compress.settle=\"none\""};
   const auto whole = run_in_process("sat_whole", small_case, sets);
   const auto number = crumble::test::json_number;
   const auto sw = slurp(whole.dir / "summary.json");

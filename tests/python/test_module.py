@@ -117,7 +117,7 @@ def py_run(tmp_path_factory):
     assert x.run_steps(500) == 0
     log.update(after_steps=(x.stage, x.step - s))
     seen = []
-    assert x.run(progress=lambda e: seen.append((e.step, e.stage)), every=5000) == 0
+    assert x.run(progress=lambda e: seen.append((e.step, e.stage)), every=1000) == 0
     log.update(progress=seen)
     return x, out, log
 

@@ -33,6 +33,12 @@ void CompressStage::begin(StageContext& x, const StageConfig& sc) {
   mode_->begin(x, sc, hi);
   const std::string settle = sc.text("settle");
   settle_ = settle == "mode" ? Settle::Mode : settle == "isotropic" ? Settle::Isotropic : Settle::None;
+  // Nothing to settle: adhesion already acts while compressing, or there is none.
+  const char* skip = settle_ == Settle::None             ? nullptr
+                     : sc.flag("adhesion")               ? "stage.compress.adhesion = true"
+                     : x.ps.real("contact.chi") <= 0.0   ? "contact.chi = 0"
+                                                         : nullptr;
+  if (skip != nullptr) settle_ = Settle::None;
   settling_ = false;
   settle_step_ = 0;
   settle_f_ = -1.0;
@@ -51,7 +57,7 @@ void CompressStage::begin(StageContext& x, const StageConfig& sc) {
   x.log.info("stage compress ({}): P_e = {:g} N/m{}; at rest when {}{}; at most {:.4g} s{}", sc.text("mode"),
              hi.pressure, mode_->describe(x, sc, hi, H0), rest, mode_->rest_words(sc), tmax,
              settle_ == Settle::None
-                 ? std::string()
+                 ? (skip != nullptr ? fmt::format("; no settle ({})", skip) : std::string())
                  : fmt::format("; then adhesion on (chi = {:g}%{}) and rest again, {}", x.ps.real("contact.chi"),
                                sc.is_auto("settle_ramp")  ? std::string(", ramped over chi/100 H / (settle_gain affine_speed)")
                                : sc.real("settle_ramp") > 0 ? fmt::format(", ramped over {:g} s", sc.real("settle_ramp"))
