@@ -15,6 +15,8 @@ class Progress {
   Progress(std::string stage, std::int64_t total, std::int64_t plain_every = 0, bool total_is_limit = false);
   void update(std::int64_t done, const std::string& extra = "");
   void finish(const std::string& extra = "");
+  // A limit that moves (the compression's settle restarts its own).
+  void set_total(std::int64_t total) { total_ = total; }
 
  private:
   std::string stage_;

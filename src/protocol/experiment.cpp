@@ -747,6 +747,7 @@ int Experiment::run(std::int64_t max_steps, bool one_stage) {
         return 128 + sig;
       }
       if (stage_->done(x, sc, reason)) break;
+      prog.set_total(st_.stage_total);
       ++taken;
       stage_->before_step(x, sc);
       e_.step(look_ahead);

@@ -34,5 +34,14 @@ TEST(Progress, ALimitIsShownAsAnUpperBoundNotAnEta) {
   EXPECT_EQ(s.find('%'), std::string::npos) << s;
 }
 
+TEST(Progress, AMovedLimitIsTheOneShown) {
+  // The compression's settle sets a limit of its own when it begins.
+  Progress p("1/3 compress", 1000, 1, true);
+  p.set_total(50000);
+  const std::string s = line_of(p, 2000);
+  if (s.empty()) GTEST_SKIP() << "stderr is a terminal";
+  EXPECT_NE(s.find("step 2000 (limit 50000)"), std::string::npos) << s;
+}
+
 }  // namespace
 }  // namespace crumble
