@@ -113,6 +113,7 @@ nx = 10
 ny = 10
 [[stage]]
 type = "compress"
+settle = "none"  # the settle has tests of its own (compress_test.cpp); here it would double the stage
 max_time = 0.001
 [[stage]]
 type = "fracture"

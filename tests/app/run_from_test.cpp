@@ -28,6 +28,7 @@ chi = 2.0
 branch = "unloading"
 [[stage]]
 type = "compress"
+settle = "none"  # the settle has tests of its own (compress_test.cpp); here it would double the stage
 max_time = 0.0006
 [[stage]]
 type = "relax"

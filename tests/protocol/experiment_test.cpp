@@ -44,6 +44,7 @@ chi = 2.0
 branch = "unloading"
 [[stage]]
 type = "compress"
+settle = "none"  # the settle has tests of its own (compress_test.cpp); here it would double the stage
 check_every = 500
 [[stage]]
 type = "relax"
@@ -115,7 +116,8 @@ Cmd sh(const std::string& args) { return crumble::test::crumble_cli(args); }
 }  // namespace
 
 TEST(Experiment, StagesOnASmallSample) {
-  const auto r = run_in_process("stages", small_case);
+  // Every default, the compression's settle among them.
+  const auto r = run_in_process("stages", small_case, {"stage.compress.settle=\"isotropic\""});
   const auto log = slurp(r.dir / "log.txt");
   // 1. Compression reaches rest by its criteria (not by the time limit).
   EXPECT_NE(log.find("stage compress ended: at rest"), std::string::npos) << log;
@@ -469,9 +471,7 @@ TEST(Experiment, FractureSaturationEndIsTheFirstSaturatedProgressRow) {
   const std::vector<std::string> common = {"analysis.progress_strain=0.005", "stage.fracture.saturation_every=0.005",
                                            "stage.fracture.saturation_strain=0.015",
                                            "stage.fracture.saturation_growth=0.05", "stage.fracture.max_strain=0.1",
-                                           "stage.fracture.hold_strain=10",  // the drop can never hold
-                                           // adhesion from the relaxation on: the small sample's cracks saturate by 0.1
-                                           "stage.compress.settle=\"none\""};
+                                           "stage.fracture.hold_strain=10"};  // the drop can never hold
   auto with = [&](const std::string& end) {
     auto s = common;
     s.push_back("stage.fracture.end=\"" + end + "\"");
@@ -515,7 +515,7 @@ TEST(Experiment, SaturationCountsSurviveAStopAndResume) {
   const std::vector<std::string> sets = {"analysis.progress_strain=0.005", "stage.fracture.saturation_every=0.005",
                                          "stage.fracture.saturation_strain=0.015",
                                          "stage.fracture.saturation_growth=0.05", "stage.fracture.max_strain=0.1",
-                                         "stage.fracture.end=\"saturation\"", "stage.compress.settle=\"none\""};
+                                         "stage.fracture.end=\"saturation\""};
   const auto whole = run_in_process("sat_whole", small_case, sets);
   const auto number = crumble::test::json_number;
   const auto sw = slurp(whole.dir / "summary.json");

@@ -33,6 +33,7 @@ spacing = 1.02
 jitter = 0.0095
 [[stage]]
 type = "compress"
+settle = "none"  # the settle has tests of its own (compress_test.cpp); here it would double the stage
 max_time = 1.0e-6
 )";
 

@@ -29,6 +29,7 @@ ny = 12
 chi = 1.0
 [[stage]]
 type = "compress"
+settle = "none"  # the settle has tests of its own (compress_test.cpp); here it would double the stage
 max_time = 0.002
 [[stage]]
 type = "relax"

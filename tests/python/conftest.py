@@ -21,6 +21,7 @@ chi = 1.0
 branch = "unloading"
 [[stage]]
 type = "compress"
+settle = "none"  # the settle has tests of its own (compress_test.cpp); here it would double the stage
 check_every = 500
 [[stage]]
 type = "relax"

@@ -25,7 +25,7 @@ def test_load_reads_every_key_with_defaults():
 def test_from_dict_equals_the_same_keys_in_a_file(tmp_path):
     d = {"sample": {"nx": 12, "ny": 12, "delta": 1.0, "seed": 3}, "contact.chi": 1.0,
          "contact": {"branch": "unloading"},
-         "stage": [{"type": "compress", "check_every": 500}, {"type": "relax", "cycles": 0.25},
+         "stage": [{"type": "compress", "check_every": 500, "settle": "none"}, {"type": "relax", "cycles": 0.25},
                    {"type": "fracture", "max_strain": 0.15}],
          "output": {"timeseries_every": 100, "snapshot_interval": 2.0e-4}}
     a = crumble.from_dict(d)
