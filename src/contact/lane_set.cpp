@@ -13,7 +13,7 @@
 #include <fmt/format.h>
 
 #include "contact/pair_block.hpp"
-#include "integrate/kick.hpp"
+#include "contact/kick.hpp"
 
 namespace crumble {
 

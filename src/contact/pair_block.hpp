@@ -43,13 +43,13 @@ BlockFn pick_block_scalar(const ContactParams& cp);
 BlockFn pick_block_avx2(const ContactParams& cp);
 BlockFn pick_block_avx512(const ContactParams& cp);
 
-// Each lane set's half kick (integrate/kick.hpp), or nullptr like pick_block_*.
+// Each lane set's half kick (contact/kick.hpp), or nullptr like pick_block_*.
 struct KickDrift;
 using KickFn = int (*)(const KickDrift&, std::size_t, std::size_t);
 KickFn pick_kick_scalar(bool drift);
 KickFn pick_kick_avx2(bool drift);
 KickFn pick_kick_avx512(bool drift);
-// Each lane set's kick of the force pass (integrate/kick.hpp), or nullptr likewise.
+// Each lane set's kick of the force pass (contact/kick.hpp), or nullptr likewise.
 struct PassKick;
 using PassFn = int (*)(const PassKick&, std::size_t, std::size_t);
 PassFn pick_pass_scalar(bool ahead);

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "contact/pair_block.hpp"
-#include "integrate/kick.hpp"
+#include "contact/kick.hpp"
 
 // GCC 12 warns that the undefined pass-through operand of the AVX-512 shuffle intrinsics
 // "may be used uninitialized" (it is not used: no mask).
@@ -336,7 +336,7 @@ template <class Adh, BranchRule B, FrictionCap C>
 
 #ifdef CRUMBLE_KERNEL_BUILT
 namespace {
-#include "integrate/kick_lanes.inc"
+#include "contact/kick_lanes.inc"
 #include "contact/sum_lanes.inc"
 }  // namespace
 

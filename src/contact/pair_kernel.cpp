@@ -3,7 +3,7 @@
 #include "contact/pair_block.hpp"
 
 #include "core/reduce.hpp"
-#include "integrate/kick.hpp"
+#include "contact/kick.hpp"
 
 #include <omp.h>
 
@@ -70,7 +70,7 @@ struct Summer {
   void run(std::size_t a0, std::size_t a1) const { fn(g, a0, a1); }
 };
 
-// The force pass's kick of a range of summed powders (integrate/kick.hpp).
+// The force pass's kick of a range of summed powders (contact/kick.hpp).
 struct PassKicker {
   PassKick q;
   PassFn fn;

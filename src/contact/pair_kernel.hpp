@@ -27,7 +27,7 @@ void gather_forces(Particles& p, const ContactList& cl);
 
 // The half kick v += h F/m, omega += h T/I that the fused pass can apply to each powder
 // as soon as its force is summed (Engine::kick, without the walls and the gray body),
-// from the half-step state in cl.packed (integrate/kick.hpp, PassKick).
+// from the half-step state in cl.packed (contact/kick.hpp, PassKick).
 struct HalfKick {
   double h;
   double vx_rigid, vy_rigid;  // velocity given to Group::Rigid powders

@@ -8,9 +8,9 @@
 
 #include <fmt/format.h>
 
+#include "contact/kick.hpp"
 #include "contact/pair_kernel.hpp"
 #include "core/reduce.hpp"
-#include "integrate/kick.hpp"
 #include "io/binary_stream.hpp"
 
 namespace crumble {

@@ -1,4 +1,4 @@
-// kick_range (integrate/kick.hpp) for one lane set: included by contact/pair_block.inc
+// kick_range (contact/kick.hpp) for one lane set: included by contact/pair_block.inc
 // inside its lane set's namespace, so that each copy is compiled for its instruction set
 // and no inline function is shared between them. Loads and stores go through that
 // file's Lanes, as the pair loop's do.

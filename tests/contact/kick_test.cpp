@@ -1,4 +1,4 @@
-// The half kick and drift of every lane set (integrate/kick_lanes.inc) against the
+// The half kick and drift of every lane set (contact/kick_lanes.inc) against the
 // velocity Verlet formulas written out here: v += h F/m, omega += h T/I for free powders,
 // the group velocity for the others, x += dt v, the packed line of each powder and the
 // rebuild flag. 13 powders from an odd offset, so that full and masked groups of 4 and 8
@@ -9,9 +9,9 @@
 #include <random>
 #include <vector>
 
+#include "contact/kick.hpp"
 #include "contact/pair_block.hpp"
 #include "support/lane_guard.hpp"
-#include "integrate/kick.hpp"
 
 using namespace crumble;
 using crumble::test::LaneGuard;

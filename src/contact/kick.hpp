@@ -3,7 +3,8 @@
 // Engine::kick, Engine::kick_drift and the fused force pass (pair_kernel.cpp) all run
 // kick_range, so a powder gets the same arithmetic whichever pass kicks it. It is
 // compiled once per lane set with the pair loop (kick_lanes.inc, included by
-// contact/pair_block.inc) and runs the lanes of the pair loop's set (lane_set()).
+// pair_block.inc) and runs the lanes of the pair loop's set (lane_set()). It lives in
+// contact/ with the pair loop it is compiled with; integrate/ includes it.
 #include <cstddef>
 #include <cstdint>
 
