@@ -1,6 +1,9 @@
 #pragma once
 // The DEM engine: particles, contacts, walls and the gray rigid layer advanced by
 // velocity Verlet. Forces at the half-step velocities (standard DEM practice).
+// Its code by concern: engine.cpp (set-up, rebuilds, changes by hand), engine_step.cpp
+// (the step: kicks, drift, force pass, look-ahead), engine_walls.cpp (walls and layers),
+// engine_checkpoint.cpp (save, load), engine_measures.cpp (energies, virial, checks).
 #include <array>
 #include <cstdint>
 #include <optional>
