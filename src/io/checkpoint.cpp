@@ -63,9 +63,8 @@ void sync_directory(const std::filesystem::path& file) {
 }  // namespace
 
 std::vector<char> seal_checkpoint(const std::vector<char>& content) {
-  std::vector<char> out;
+  std::vector<char> out(magic, magic + 8);
   out.reserve(checkpoint_header_size + content.size() + 8);
-  out.insert(out.end(), magic, magic + 8);
   put<std::uint32_t>(out, checkpoint_format_version);
   put<std::uint32_t>(out, byte_order_mark);
   put<std::uint64_t>(out, content.size());

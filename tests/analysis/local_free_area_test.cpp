@@ -24,7 +24,9 @@ TEST(AnalysisLocalFreeArea, HexagonalCellOfTouchingDiscs) {
   std::vector<std::uint8_t> in(t.size());
   for (std::size_t i = 0; i < t.size(); ++i) {
     in[i] = t.edge[i] ? 0 : 1;
-    if (in[i]) EXPECT_NEAR(s[i], 1 - std::numbers::pi / (2 * std::sqrt(3.0)), 1e-12) << i;
+    if (in[i]) {
+      EXPECT_NEAR(s[i], 1 - std::numbers::pi / (2 * std::sqrt(3.0)), 1e-12) << i;
+    }
   }
   LocalFreeAreaOptions o;
   const LocalFreeAreaStats a = local_free_area_stats(s, in, {}, o);

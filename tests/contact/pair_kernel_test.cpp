@@ -70,8 +70,9 @@ TEST(PairKernel, LaneSetsOfThisBuildAndCpu) {
   EXPECT_EQ(av.front(), LaneSet::Scalar);
   EXPECT_EQ(lane_set(), av.back()) << "the widest is the default (CRUMBLE_LANES unset)";
   for (const LaneSet s : av) EXPECT_EQ(lane_width(s), s == LaneSet::AVX512 ? 8 : s == LaneSet::AVX2 ? 4 : 1);
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
     EXPECT_NE(std::find(av.begin(), av.end(), LaneSet::AVX2), av.end()) << "an AVX2 CPU runs the AVX2 copy";
+  }
   EXPECT_THROW(set_lane_set(static_cast<LaneSet>(7)), std::invalid_argument);
 }
 

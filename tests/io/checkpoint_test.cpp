@@ -52,8 +52,12 @@ TEST(Checkpoint, EveryBitFlipIsRefused) {
       const auto why = refusal(g);
       ASSERT_FALSE(why.empty()) << "flip of bit " << bit << " at byte " << at << " accepted";
       EXPECT_EQ(why.rfind("ck.bin: ", 0), 0u) << why;
-      if (at >= checkpoint_header_size) EXPECT_NE(why.find("damaged: checksum mismatch"), std::string::npos) << why;
-      if (at < 8) EXPECT_NE(why.find("not a crumble checkpoint"), std::string::npos) << why;
+      if (at >= checkpoint_header_size) {
+        EXPECT_NE(why.find("damaged: checksum mismatch"), std::string::npos) << why;
+      }
+      if (at < 8) {
+        EXPECT_NE(why.find("not a crumble checkpoint"), std::string::npos) << why;
+      }
     }
 }
 

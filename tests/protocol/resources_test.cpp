@@ -98,7 +98,9 @@ TEST(Resources, ASampleThatCannotFitIsRefusedBeforeAllocating) {
   EXPECT_NE(m.out.find("available ("), std::string::npos) << m.out;
   EXPECT_FALSE(fs::exists(dir / "run"));
   // Refused before the sample existed: 10^10 powders' radii alone would be 80 GB.
-  if (!kAsan) EXPECT_LT(m.peak_bytes, 40e6) << m.out;
+  if (!kAsan) {
+    EXPECT_LT(m.peak_bytes, 40e6) << m.out;
+  }
 }
 
 TEST(Resources, AFakedSmallMemoryRefusesAModestSampleAndLetsItRunWithEnough) {
