@@ -15,6 +15,7 @@
 #include "core/version.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
+#include "io/json.hpp"
 #include "protocol/bench_system.hpp"
 #include "protocol/experiment.hpp"
 
@@ -27,14 +28,8 @@ namespace fs = std::filesystem;
 // The host and the build, for every figure (docs/performance.md names them beside each).
 std::string host_json() {
   const HostCpu& c = host_cpu();
-  std::string name;
-  for (char ch : c.name) {
-    if (ch == '"' || ch == '\\') name += '\\';
-    name += ch;
-  }
-  return fmt::format("\"cpu\": \"{}\", \"cpu_family\": {}, \"cpu_model\": {}, \"crumble_version\": \"{}\", "
-                     "\"crumble_commit\": \"{}\"",
-                     name, c.family, c.model, CRUMBLE_VERSION, build_commit());
+  return fmt::format("\"cpu\": {}, \"cpu_family\": {}, \"cpu_model\": {}, \"crumble_version\": {}, \"crumble_commit\": {}",
+                     json_str(c.name), c.family, c.model, json_str(CRUMBLE_VERSION), json_str(build_commit()));
 }
 
 // The steps of a real run: its checkpoint's next stage, in a scratch copy of the run
