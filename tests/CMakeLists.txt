@@ -8,7 +8,8 @@ target_compile_definitions(crumble_tests PRIVATE
   CRUMBLE_BINARY="$<TARGET_FILE:crumble>" CRUMBLE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   CRUMBLE_NATIVE_BUILD=$<BOOL:${CRUMBLE_NATIVE}>)
 add_dependencies(crumble_tests crumble)
-gtest_discover_tests(crumble_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# One OpenMP thread each (ctest -j runs them side by side; tests of 2 threads ask for them).
+gtest_discover_tests(crumble_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
 # A portable build's wide pair-loop copies share no function with the rest (isa_symbols.sh).
 if(NOT CRUMBLE_NATIVE)
   add_test(NAME IsaSymbols COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/isa_symbols.sh

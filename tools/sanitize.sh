@@ -4,12 +4,15 @@
 # crumble binary they run are both instrumented). Leak checks are on; the suppressions
 # in tools/sanitizer/lsan.supp cover Open MPI's own allocations only.
 # Skipped, because they are inherently too slow under ASan (documented in
-# docs/reliability.md): none at present (CRUMBLE_ASAN_EXCLUDE, a ctest -E regex, adds some).
+# docs/reliability.md): Compress.SettleShrinksTheCrystalToOverlapD0UnderPe, a physics test
+# of 600,000 steps whose code paths the other settle tests run under ASan.
+# CRUMBLE_ASAN_EXCLUDE (a ctest -E regex) replaces the list.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${CRUMBLE_JOBS:-$(nproc)}"
 cmake --preset asan >/dev/null
 cmake --build build/asan -j"$jobs"
 args=(--preset asan -j"$jobs")
-[ -n "${CRUMBLE_ASAN_EXCLUDE:-}" ] && args+=(-E "$CRUMBLE_ASAN_EXCLUDE")
+exclude="${CRUMBLE_ASAN_EXCLUDE-Compress\.SettleShrinksTheCrystalToOverlapD0UnderPe}"
+[ -n "$exclude" ] && args+=(-E "$exclude")
 ctest "${args[@]}"

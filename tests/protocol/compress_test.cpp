@@ -202,27 +202,31 @@ TEST(Compress, IsotropicClosesAHexagonalGridIntoACrystal) {
 
 TEST(Compress, ContinuesExactlyFromAMidStageCheckpoint) {
   for (const char* mode : {"piston", "affine", "isotropic"}) {
-    const std::string m = std::string("stage.compress.mode=\"") + mode + "\"";
-    InProcess full(std::string("full_") + mode, {m});
+    // The piston runs to rest (the rest windows cross the checkpoint); the remaps stop at
+    // 0.5 ms (about 9,000 steps), which the resumed run must keep too.
+    std::vector<std::string> sets = {std::string("stage.compress.mode=\"") + mode + "\""};
+    if (mode[0] != 'p') sets.push_back("stage.compress.max_time=5e-4");
+    InProcess full(std::string("full_") + mode, sets);
     ASSERT_EQ(full.x->run(), 0);
     // Same run with a checkpoint every 1500 steps, abandoned after 4000 steps; resumed
     // from the checkpoint of step 3000 it must end in the same state, bit for bit.
+    sets.push_back("output.checkpoint_every=1500");
     fs::path dir;
     {
-      InProcess cut(std::string("cut_") + mode, {m, "output.checkpoint_every=1500"});
+      InProcess cut(std::string("cut_") + mode, sets);
       ASSERT_EQ(cut.x->run(4000), 0);
       ASSERT_FALSE(cut.x->finished());
       dir = cut.dir;
     }
     ParamSet ps = parse_config(compress_case, "case.toml", ".");
-    apply_override(ps, m);
-    apply_override(ps, "output.checkpoint_every=1500");
+    for (const auto& o : sets) apply_override(ps, o);
     Log log((dir / "log2.txt").string(), true);
     Experiment x = Experiment::resume(ps, dir.string(), log);
     ASSERT_EQ(x.engine().step_count, 3000);
     ASSERT_EQ(x.run(), 0);
     const auto& a = full.x->engine().p;
     const auto& b = x.engine().p;
+    ASSERT_GT(full.x->engine().step_count, 8000) << mode;
     ASSERT_EQ(full.x->engine().step_count, x.engine().step_count) << mode;
     EXPECT_EQ(a.id, b.id);
     EXPECT_EQ(a.x, b.x) << mode;

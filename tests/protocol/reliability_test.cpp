@@ -222,7 +222,7 @@ TEST(Reliability, SigtermAndSigintFromOutsideStopCleanly) {
   std::ofstream(base / "case.toml") << c;
   const std::string exe = CRUMBLE_BINARY;
   const auto full = base / "full", cut = base / "cut";
-  ASSERT_EQ(crumble::test::crumble_cli("run " + (base / "case.toml").string() + " --out " + full.string()).code, 0);
+  ASSERT_EQ(crumble::test::crumble_cli("run " + (base / "case.toml").string() + " --out " + full.string() + " --threads 2").code, 0);
   for (int sig : {SIGTERM, SIGINT}) {
     fs::remove_all(cut);
     const pid_t pid = spawn({exe, "run", (base / "case.toml").string(), "--out", cut.string(), "--threads", "1"});

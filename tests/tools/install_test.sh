@@ -62,7 +62,7 @@ mkdir -p "$W"
 cd "$W" || fail "cd $W"
 case "$PWD" in "$SRC"*|"$BUILD"*) fail "work directory $PWD is inside the tree" ;; esac
 tiny=(--set sample.nx=12 --set sample.ny=12 --set sample.delta=1.0 --set sample.seed=3
-      --set stage.compress.check_every=500 --set stage.relax.cycles=0.25 --set stage.fracture.max_strain=0.15
+      --set stage.compress.check_every=500 --set stage.compress.settle=none --set stage.relax.cycles=0.25 --set stage.fracture.max_strain=0.15
       --set output.timeseries_every=100)
 env -i PATH=/usr/bin:/bin HOME="$TMP" "${san[@]}" OMP_NUM_THREADS=1 "$P/bin/crumble" run "$P/share/crumble/examples/quick.toml" \
     "${tiny[@]}" --threads 1 >"$W/run.out" 2>&1 || { cat "$W/run.out"; fail "installed crumble run failed"; }
@@ -90,6 +90,7 @@ seed = 3
 [[stage]]
 type = "compress"
 check_every = 500
+settle = "none"   # the layout is tested here, not the protocol (the settle triples an ASan run)
 [[stage]]
 type = "relax"
 cycles = 0.25
