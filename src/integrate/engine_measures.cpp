@@ -21,8 +21,9 @@ std::vector<std::pair<std::int64_t, std::int64_t>> Engine::touching_pairs() cons
 
 std::array<double, 3> Engine::contact_virial() const {
   if (set.kernel != KernelKind::Fast) return ref_.virial;
-  // Pairs not touching carry zero force.
+  // Pairs not touching carry zero force: skipped before their positions are gathered.
   return deterministic_sum<3>(cl_.size(), [&](std::size_t k, std::array<double, 3>& acc) {
+    if (!cl_.touching[k]) return;
     const std::size_t a = cl_.i[k], b = cl_.j[k];
     const double dx = p.x[b] + cl_.imx[k] * box.lx() - p.x[a], dy = p.y[b] + cl_.imy[k] * box.ly() - p.y[a];
     acc[0] -= dx * cl_.fx[k];  // cl_.fx: force on i
