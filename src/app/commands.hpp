@@ -40,7 +40,8 @@ int bench_command(const BenchOptions& o);
 
 int params_command();
 
-int sweep_command(const std::string& file, const std::string& out, bool figures);
+// tables_only: no run started; the tables (and figures) of the runs finished so far.
+int sweep_command(const std::string& file, const std::string& out, bool figures, bool tables_only = false);
 
 int analyze_command(const std::string& dir, const std::vector<std::string>& sets);
 

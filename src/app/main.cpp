@@ -59,11 +59,13 @@ int main(int argc, char** argv) {
   analyze->add_option("--set", an_sets, "analysis.KEY=VALUE (repeatable)");
 
   std::string sw_file, sw_out;
-  bool sw_nofig = false;
+  bool sw_nofig = false, sw_tables = false;
   auto* sweep = app.add_subcommand("sweep", "grid of runs over chi, Delta and seeds (local cores, or mpirun ranks)");
   sweep->add_option("sweep", sw_file, "sweep TOML file")->required()->check(CLI::ExistingFile);
   sweep->add_option("--out", sw_out, "sweep directory (default: the file's 'out' or runs/<name>)");
   sweep->add_flag("--no-figures", sw_nofig, "tables only");
+  sweep->add_flag("--tables-only", sw_tables,
+                  "start no run: the tables (and figures) of the runs finished so far, the others 'pending'");
 
   std::string bc_csv, bc_domain;
   bool bc_periodic = false;
@@ -95,7 +97,7 @@ int main(int argc, char** argv) {
   if (*run) return crumble::run_command(ro);
   if (*bench) return crumble::bench_command(bo);
   if (*params) return crumble::params_command();
-  if (*sweep) return crumble::sweep_command(sw_file, sw_out, !sw_nofig);
+  if (*sweep) return crumble::sweep_command(sw_file, sw_out, !sw_nofig, sw_tables);
   if (*analyze) return crumble::analyze_command(an_dir, an_sets);
   if (*movie) return crumble::movie_command(mv);
   if (*boxcount) return crumble::boxcount_command(bc_csv, bc_domain, bc_periodic);

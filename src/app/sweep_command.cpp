@@ -134,7 +134,7 @@ void make_figures(const std::string& out) {
 }
 }  // namespace
 
-int sweep_command(const std::string& file, const std::string& out, bool figures) {
+int sweep_command(const std::string& file, const std::string& out, bool figures, bool tables_only) {
   install_stop_handlers();  // SIGTERM / SIGINT: passed on to the runs (run_point), no new runs
   int rank = 0, size = 1;
 #ifdef CRUMBLE_HAVE_MPI
@@ -153,7 +153,15 @@ int sweep_command(const std::string& file, const std::string& out, bool figures)
     if (rank == 0) fmt::print(stderr, "error: {}\n", e.what());
     rc = 2;
   }
-  if (rc == 0) {
+  if (rc == 0 && tables_only) {
+    if (rank == 0) {
+      fs::create_directories(plan.out);
+      const auto pending = write_sweep_tables(plan, true);
+      fmt::print(stderr, "[sweep] tables of {} of {} runs (the others pending): {}/sweep.csv, summary.csv, breakpoints.csv\n",
+                 plan.points.size() - pending.size(), plan.points.size(), plan.out);
+      if (figures && pending.size() < plan.points.size()) make_figures(plan.out);
+    }
+  } else if (rc == 0) {
     if (rank == 0) {
       fs::create_directories(plan.out);
       fmt::print(stderr, "[sweep] {} runs ({} chi x Delta x seeds) into {}/, {} rank(s), {} thread(s) per run\n",

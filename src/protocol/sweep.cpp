@@ -225,7 +225,7 @@ int run_point(const SweepPlan& plan, const SweepPoint& pt, const std::string& ex
   return WIFEXITED(st) ? WEXITSTATUS(st) : WIFSIGNALED(st) ? 128 + WTERMSIG(st) : 128;
 }
 
-std::vector<std::string> write_sweep_tables(const SweepPlan& plan) {
+std::vector<std::string> write_sweep_tables(const SweepPlan& plan, bool partial) {
   std::vector<std::string> keys = {"particles",          "fractal_dimension",     "fractal_fit_r2",
                                          "free_area_fraction", "mean_coordination",     "six_contact_fraction",
                                          "crack_powders",      "crack_clusters",        "broken_contacts",
@@ -265,7 +265,7 @@ std::vector<std::string> write_sweep_tables(const SweepPlan& plan) {
       text = ss.str();
     }
     if (text.empty()) failed.push_back(pt.name);
-    csv << fmt::format("{},{},{},{},{}", pt.chi, pt.delta, pt.seed, pt.name, text.empty() ? "failed" : "done");
+    csv << fmt::format("{},{},{},{},{}", pt.chi, pt.delta, pt.seed, pt.name, text.empty() ? (partial ? "pending" : "failed") : "done");
     for (const auto& k : keys) csv << "," << (text.empty() ? "" : json_value(text, k));
     csv << "\n";
     if (text.empty()) continue;

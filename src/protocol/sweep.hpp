@@ -39,8 +39,9 @@ int run_point(const SweepPlan& plan, const SweepPoint& pt, const std::string& ex
 // sweep.csv (one row per run), summary.csv (mean and sample standard deviation over
 // the seeds of each chi, Delta) and breakpoints.csv (Delta_g per chi from the seed-mean
 // S_f(Delta), with a bootstrap over seeds: mean, sd, 16th and 84th percentiles).
-// Returns the points without a summary.json (status "failed" in sweep.csv).
-std::vector<std::string> write_sweep_tables(const SweepPlan& plan);
+// Returns the points without a summary.json (status "failed" in sweep.csv, or "pending"
+// when `partial`: the tables of a sweep still running, `crumble sweep --tables-only`).
+std::vector<std::string> write_sweep_tables(const SweepPlan& plan, bool partial = false);
 
 struct MeanSd {
   double mean = 0, sd = 0;  // sd: sample standard deviation (n - 1), 0 below two values

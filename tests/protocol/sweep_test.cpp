@@ -1,5 +1,5 @@
 // Sweeps: a tiny grid run serially and on 2 MPI ranks gives the same table; finished
-// runs are kept; bad sweep files are refused with the key named; a failed run is named,
+// runs are kept (and --tables-only tabulates them without running the rest); bad sweep files are refused with the key named; a failed run is named,
 // makes the sweep exit 1 and is retried by the same command.
 #include <gtest/gtest.h>
 
@@ -98,6 +98,20 @@ TEST(Sweep, FinishedRunsAreKeptAndBadKeysRefused) {
   std::size_t kept = 0;
   for (std::size_t p = again.out.find("already done"); p != std::string::npos; p = again.out.find("already done", p + 1)) ++kept;
   EXPECT_EQ(kept, 4u) << again.out;
+  // --tables-only starts no run: a run without its summary is "pending" (not "failed").
+  fs::remove(d / "o" / "chi3_delta2_seed5" / "summary.json");
+  const auto tab = sh(exe + " sweep " + (d / "sweep.toml").string() + " --out " + (d / "o").string() +
+                      " --tables-only --no-figures");
+  ASSERT_EQ(tab.code, 0) << tab.out;
+  EXPECT_NE(tab.out.find("tables of 3 of 4 runs (the others pending)"), std::string::npos) << tab.out;
+  const auto t = slurp(d / "o" / "sweep.csv");
+  EXPECT_NE(t.find("chi3_delta2_seed5,pending"), std::string::npos) << t;
+  EXPECT_EQ(t.find("failed"), std::string::npos) << t;
+  EXPECT_FALSE(fs::exists(d / "o" / "chi3_delta2_seed5" / "summary.json"));
+  const auto none = sh(exe + " sweep " + (d / "sweep.toml").string() + " --out " + (d / "empty").string() + " --tables-only");
+  ASSERT_EQ(none.code, 0) << none.out;
+  EXPECT_NE(none.out.find("tables of 0 of 4 runs"), std::string::npos) << none.out;
+  EXPECT_FALSE(fs::exists(d / "empty" / "figures"));
   std::ofstream(d / "bad.toml") << "base = \"base.toml\"\nchi = [1.0]\ndeltas = [0.0]\n";
   const auto bad = sh(exe + " sweep " + (d / "bad.toml").string() + " --no-figures");
   EXPECT_EQ(bad.code, 2);
