@@ -1,14 +1,20 @@
 // Sweeps: a tiny grid run serially and on 2 MPI ranks gives the same table; finished
-// runs are kept (and --tables-only tabulates them without running the rest); bad sweep files are refused with the key named; a failed run is named,
-// makes the sweep exit 1 and is retried by the same command.
+// runs are kept (and --tables-only tabulates them without running the rest); bad sweep
+// files are refused with the key named; a failed run is named, makes the sweep exit 1 and
+// is retried by the same command; every example sweep loads and its points validate.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include "core/parameters.hpp"
+#include "io/config.hpp"
 #include "protocol/sweep.hpp"
+#include "protocol/validate.hpp"
 #include "support/shell.hpp"
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -263,4 +269,32 @@ TEST(Sweep, ACountThatIsNotAWholeNumberInRangeIsAConfigError) {
   }();
   EXPECT_EQ(ok.threads_per_run, 3);
   EXPECT_EQ(ok.parallel, 2);
+}
+
+TEST(Sweep, EveryExampleSweepLoadsAndEachPointIsAValidCase) {
+  // examples/sweep/*.toml: the plan loads, and its base with [set] and the points' chi,
+  // Delta and seed pass the run's validation (a bad key or range would stop a study late).
+  const fs::path dir = fs::path(CRUMBLE_TEST_DATA) / ".." / ".." / "examples" / "sweep";
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".toml" || e.path().filename() == "reduced_base.toml") continue;
+    ++files;
+    SCOPED_TRACE(e.path().filename().string());
+    const auto plan = crumble::load_sweep(e.path().string(), "");
+    ASSERT_FALSE(plan.points.empty());
+    // The grid's corners (smallest and largest chi and Delta; ranges are intervals).
+    double c0 = 1e9, c1 = -1, d0 = 1e9, d1 = -1;
+    for (const auto& pt : plan.points)
+      c0 = std::min(c0, pt.chi), c1 = std::max(c1, pt.chi), d0 = std::min(d0, pt.delta), d1 = std::max(d1, pt.delta);
+    for (const auto& pt : plan.points) {
+      if ((pt.chi != c0 && pt.chi != c1) || (pt.delta != d0 && pt.delta != d1) || pt.seed != plan.points[0].seed) continue;
+      auto ps = crumble::load_config(plan.base);
+      for (const auto& s : plan.sets) crumble::apply_override(ps, s);
+      crumble::apply_override(ps, fmt::format("contact.chi={}", pt.chi));
+      crumble::apply_override(ps, fmt::format("sample.delta={}", pt.delta));
+      crumble::apply_override(ps, fmt::format("sample.seed={}", pt.seed));
+      EXPECT_NO_THROW(crumble::validate_case(ps)) << pt.name;
+    }
+  }
+  EXPECT_GE(files, 8u);
 }
