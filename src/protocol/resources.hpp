@@ -45,7 +45,7 @@ inline constexpr double contact_pairs_per_powder = 3.5;
 // 3 x 3 case on Debian 12: 9-10 MB).
 inline constexpr double process_bytes = 10e6;
 // Wall time per powder-step times threads, from the 200 x 200 paper runs on a 2-core
-// Xeon @ 2.0 GHz (docs/results/paper_200x200/delta3_seed2/log.txt: compression 16.7 ns,
+// Intel Xeon (family 6 model 167; docs/results/paper_200x200/delta3_seed2/log.txt: compression 16.7 ns,
 // fracture 20.0 ns per powder-step at 2 threads).
 inline constexpr double powder_step_thread_seconds = 40e-9;
 
