@@ -130,23 +130,7 @@ if (( callgrind > 0 )); then
 fi
 
 # ---- timing, alternating -----------------------------------------------------------------
-tck=$(getconf CLK_TCK)
-sys_busy() { awk '/^cpu / { print $2 + $3 + $4 + $7 + $8 + $9 }' /proc/stat; }
-idle_now() {  # percent of one core used by all processes over 1 s (none of ours runs now)
-  local b0 b1
-  b0=$(sys_busy); sleep 1; b1=$(sys_busy)
-  echo $(( (b1 - b0) * 100 / tck ))
-}
-wait_for_idle() {
-  local waited=0 b
-  b=$(idle_now)
-  while (( b > 20 && waited < wait_idle )); do
-    (( waited == 0 )) && say "machine busy (others ~${b}% of a core): waiting up to ${wait_idle} s"
-    sleep 4; waited=$((waited + 5)); b=$(idle_now)
-  done
-  (( b > 20 )) && say "WARNING: others use ~${b}% of a core; the numbers will be low and spread"
-  echo "$b"
-}
+. "$(dirname "$0")/idle.sh"   # wait_for_idle: others' share of a core, waited down to 20%
 
 : > "$work/runs.tsv"
 for sys in $systems; do
@@ -156,7 +140,7 @@ for sys in $systems; do
   for ((r = 1; r <= rounds; r++)); do
     for who in OLD NEW; do
       exe=${!who}
-      busy=$(wait_for_idle)
+      busy=$(wait_for_idle "$wait_idle")
       j=$("$exe" bench --system "$sys" --threads "$threads" --steps "$n" --json "${extra[@]}" 2>/dev/null | tail -n 1)
       [[ -n "$out" ]] && echo "{\"build\": \"$who\", \"round\": $r, \"others_pct\": $busy, \"run\": $j}" >> "$out"
       rate=$(echo "$j" | /usr/bin/python3 -c 'import json, sys; print(json.load(sys.stdin)["particle_steps_per_second"])')

@@ -103,34 +103,8 @@ else
   trap 'rm -rf "$work"' EXIT
 fi
 
-# ---- CPU accounting: how much did processes other than ours use? ---------------------
-tck=$(getconf CLK_TCK)
-sys_busy() { awk '/^cpu / { print $2 + $3 + $4 + $7 + $8 + $9 }' /proc/stat; }  # all CPUs, ticks
-own_busy() { awk '{ print $14 + $15 + $16 + $17 }' "/proc/$$/stat"; }          # this shell + waited children
-now() { date +%s.%N; }
-# other_pct B0 O0 T0: percent of one core used by others since (B0, O0, T0)
-other_pct() {
-  local b1 o1 t1
-  b1=$(sys_busy); o1=$(own_busy); t1=$(now)
-  awk -v b="$((b1 - $1))" -v o="$((o1 - $2))" -v t0="$3" -v t1="$t1" -v k="$tck" \
-    'BEGIN { x = 100 * (b - o) / k / (t1 - t0); printf "%d", x < 0 ? 0 : x + 0.5 }'
-}
-idle_now() {  # others' share over 1 s
-  local b0 o0 t0
-  b0=$(sys_busy); o0=$(own_busy); t0=$(now)
-  sleep 1
-  other_pct "$b0" "$o0" "$t0"
-}
-wait_for_idle() {
-  local waited=0 b
-  b=$(idle_now)
-  while (( b > 20 && waited < wait_idle )); do
-    (( waited == 0 )) && say "machine busy (others ~${b}% of a core): waiting up to ${wait_idle} s"
-    sleep 4; waited=$((waited + 5)); b=$(idle_now)
-  done
-  (( b > 20 )) && say "WARNING: others use ~${b}% of a core right now; the numbers will be low"
-  return 0
-}
+# ---- CPU accounting: how much did processes other than ours use? (bench/idle.sh) ------
+. "$(dirname "$0")/idle.sh"
 
 natoms=40000
 lmp_version=$(lmp -h 2>/dev/null | sed -n 's/^Large-scale Atomic\/Molecular Massively Parallel Simulator - //p' | head -1)
@@ -142,7 +116,7 @@ declare -A L_PSS L_SEC L_PAIR L_CONT L_NEIGH L_EK0 L_EK1 L_OTHER C_PSS C_SEC C_C
 for n in $cores; do
   for ((rep = 1; rep <= repeat; rep++)); do
     # ---- LAMMPS, n MPI ranks ----
-    wait_for_idle
+    wait_for_idle "$wait_idle" >/dev/null
     log="$work/lammps_np${n}_r$rep.log"
     say "LAMMPS  -np $n: $warmup + $steps steps (run $rep/$repeat)"
     b0=$(sys_busy); o0=$(own_busy); t0=$(now)
@@ -173,7 +147,7 @@ for n in $cores; do
     fi
 
     # ---- crumble, n threads ----
-    wait_for_idle
+    wait_for_idle "$wait_idle" >/dev/null
     say "crumble --threads $n: $warmup + $steps steps, chi = $chi (run $rep/$repeat)"
     b0=$(sys_busy); o0=$(own_busy); t0=$(now)
     "$CRUMBLE" bench --threads "$n" --steps "$steps" --warmup "$warmup" --chi "$chi" --json \
