@@ -69,6 +69,7 @@ TEST(Compress, MotionCriterionSeesRestThroughChatter) {
   ASSERT_EQ(r.x->run(), 0);
   const auto log = slurp(r.dir / "log.txt");
   ASSERT_NE(log.find("stage compress ended: at rest"), std::string::npos) << log;
+  EXPECT_EQ(log.find("WARNING"), std::string::npos) << log;
   EXPECT_NEAR(wall_force_over_pe(*r.x), 1.0, 0.1);
   const auto& e = r.x->engine();
   const double steps = static_cast<double>(e.step_count);
@@ -289,6 +290,24 @@ TEST(Compress, SettleShrinksTheCrystalToOverlapD0UnderPe) {
   EXPECT_EQ(pis.x->engine().box.lx(), L0);
   EXPECT_EQ(pis.x->engine().cp.chi, 5.0);
   EXPECT_NE(slurp(pis.dir / "log.txt").find("without adhesion"), std::string::npos);
+}
+
+TEST(Compress, ATimeLimitBeforeRestIsWarned) {
+  // Cut in the adhesion-free phase (the settle then starts from a packing not at rest) and
+  // in the settle: a warning each, naming the key; a compression at rest warns of nothing.
+  InProcess r("time_limit", {"stage.compress.adhesion=false", "stage.compress.max_time=2e-4"});
+  ASSERT_EQ(r.x->run(), 0);
+  const auto log = slurp(r.dir / "log.txt");
+  EXPECT_NE(log.find("WARNING: the compression without adhesion reached its time limit before rest (top at"),
+            std::string::npos) << log;
+  EXPECT_NE(log.find("the settle starts from a packing not at rest; stage.compress.max_time sets the limit"),
+            std::string::npos) << log;
+  EXPECT_NE(log.find("WARNING: the compression's settle reached its time limit before rest"), std::string::npos) << log;
+  EXPECT_NE(log.find("the packing may not bear P_e"), std::string::npos) << log;
+  InProcess q("time_limit_none", {"stage.compress.max_time=2e-4"});  // the case's adhesion: no settle
+  ASSERT_EQ(q.x->run(), 0);
+  const auto qlog = slurp(q.dir / "log.txt");
+  EXPECT_NE(qlog.find("WARNING: the compression reached its time limit before rest"), std::string::npos) << qlog;
 }
 
 TEST(Compress, SettleIsSkippedWhereAdhesionAlreadyActsOrThereIsNone) {

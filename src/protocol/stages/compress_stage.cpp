@@ -172,6 +172,13 @@ bool CompressStage::done(StageContext& x, const StageConfig& sc, std::string& re
   }
   if (k >= x.st.stage_total) {
     reason = fmt::format("time limit {:.4g} s reached before rest", static_cast<double>(x.st.stage_total) * e.set.dt);
+    const FlatWall& hi = e.walls.back();
+    x.log.info("WARNING: the compression{} reached its time limit before rest (top at {:.3g} of P_e{}): {}; "
+               "stage.compress.max_time sets the limit, rest_window and rest_pressure_tol the rest",
+               settling_ ? "'s settle" : settle_ == Settle::None ? "" : " without adhesion",
+               hi.contact_force / (hi.pressure * e.box.lx()), mode_->progress_note(),
+               settling_ || settle_ == Settle::None ? "the packing may not bear P_e"
+                                                    : "the settle starts from a packing not at rest");
     if (settle_ == Settle::None || settling_) return true;
     start_settle(x, sc, reason);
   }
