@@ -16,8 +16,9 @@ Reads SWEEP_DIR/sweep.csv (one row per run) and SWEEP_DIR/breakpoints.csv (as
                             free breakpoint against the best polynomial of degree 1-3,
                             analysis/kink_or_smooth.hpp), the kink's share of the
                             bootstrap over seeds, the breakpoint +- sd and S_f's Delta_g
-                            (the paper's); then, per chi and Delta, the runs and how many
-                            failed along a boundary layer.
+                            (the paper's); the same test on the runs that do not fail along
+                            a boundary layer (with the crumble module importable); then,
+                            per chi and Delta, the runs and how many failed along one.
 
 A run "fails along a boundary layer" when crack_bottom_fraction or crack_top_fraction
 (the share of its crack powders in the lowest or highest tenth of the sample) is above
@@ -120,6 +121,30 @@ def verdict_table(kink_rows, chis):
     return lines
 
 
+def interior_verdicts(interior, chis):
+    """Sudden or gradual on the runs that do not fail along a boundary layer, with the
+    crumble module's kink_or_smooth (None when the module is not importable)."""
+    try:
+        import crumble
+    except ImportError:
+        return None
+    lines = ["| measure | chi | runs | delta AICc | kink share | breakpoint | verdict |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]
+    for key, label, _ in MEASURES:
+        for chi in chis:
+            pts = [(num(r["delta"]), num(r.get(key))) for r in interior if num(r["chi"]) == chi]
+            pts = [(d, v) for d, v in pts if math.isfinite(v)]
+            if len(pts) < 9 or len({d for d, _ in pts}) < 4:
+                continue
+            import numpy as np
+            k = crumble.kink_or_smooth(np.array([d for d, _ in pts]), np.array([v for _, v in pts]), bootstrap=200)
+            daic, share = k["delta_aicc"], k.get("kink_share", math.nan)
+            word = "sudden (kink)" if daic > 2 and share > 0.5 else "kink weakly favoured" if daic > 0 else "gradual (smooth)"
+            lines.append(f"| {label} | {chi:g} | {len(pts)} | {daic:.1f} | {share:.2f} | {k['breakpoint']:.2f} ± "
+                         f"{k.get('breakpoint_sd', math.nan):.2f} | {word} |")
+    return lines
+
+
 def runs_table(done, failed, cut):
     by = {}
     for r in done:
@@ -193,6 +218,10 @@ def report(sweep_dir, out_dir, cut, draw=True):
           f"(cut {cut:g}); made by `tools/transition_report.py`.", "",
           "## Sudden or gradual, per measure (all runs)", ""]
     md += verdict_table(kink_rows, chis)
+    iv = interior_verdicts(interior, chis)
+    if iv is not None:
+        md += ["", f"## Sudden or gradual, the runs that do not fail along a boundary layer ({len(interior)})", ""]
+        md += iv if len(iv) > 2 else ["Too few such runs for the test (it needs 9 runs over 4 Delta values per chi)."]
     md += ["", "## Runs per point", ""]
     md += runs_table(done, failed, cut)
     with open(os.path.join(out_dir, "transition.md"), "w") as f:

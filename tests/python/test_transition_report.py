@@ -85,3 +85,26 @@ def test_bad_cut_and_empty_sweep(tmp_path):
         f.write(",".join(KEYS) + "\n1,0,1,a,failed,,,,,\n")
     r = subprocess.run([sys.executable, SCRIPT, str(tmp_path / "e")], capture_output=True, text=True)
     assert r.returncode != 0 and "no finished run" in r.stderr
+
+
+def test_the_interior_runs_get_their_own_verdict(tmp_path):
+    pytest.importorskip("crumble")
+    # D_f with a kink at Delta 1 in the runs that stay inside; runs along the bottom layer
+    # (crack_bottom_fraction 0.9) carry a smooth rise that the table must not mix in.
+    rows = []
+    for d in (0.0, 0.5, 1.0, 1.5, 2.0, 3.0):
+        for seed, eps in ((1, -0.004), (2, 0.0), (3, 0.004)):
+            rows.append([1, d, seed, f"r{d}_{seed}", "done", 1.0 + 0.3 * max(0.0, d - 1.0) + eps, 0.1, 0.0, 0.0, 0.9])
+        rows.append([1, d, 9, f"b{d}", "done", 0.5 + 0.1 * d * d, 0.1, 0.9, 0.0, 0.9])
+    with open(tmp_path / "sweep.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(KEYS)
+        w.writerows(rows)
+    r = subprocess.run([sys.executable, SCRIPT, str(tmp_path), "--no-figure"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    md = (tmp_path / "transition" / "transition.md").read_text()
+    part = md.split("do not fail along a boundary layer (18)")[1].split("## Runs per point")[0]
+    line = [q for q in part.splitlines() if q.startswith("| D_f | 1 | 18 |")]
+    assert line and "sudden (kink)" in line[0], part
+    assert abs(float(line[0].split("|")[6].split("±")[0]) - 1.0) < 0.05, line[0]
+    assert "| 1 | 0 | 4 | 1 |" in md  # four runs at Delta 0, one along the bottom
