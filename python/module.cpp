@@ -365,6 +365,8 @@ PYBIND11_MODULE(_crumble, m) {
         d["powders"] = r.powders;
         d["mean"] = num(r.mean), d["median"] = num(r.median), d["p95"] = num(r.p95);
         d["rearranging"] = num(r.rearranging), d["corr_length"] = num(r.correlation_length);
+        d["u_rms"] = num(r.u_rms), d["u_corr_length"] = num(r.u_corr_length);
+        d["u_zero"] = std::isnan(r.u_zero) ? py::object(py::none()) : py::object(py::float_(r.u_zero));
         d["d2min"] = copy(r.d2min);
         return d;
       },

@@ -46,6 +46,8 @@ MEASURES = [
     ("d2min_prepeak_mean", "D2_min before the peak", True),
     ("d2min_prepeak_rearranging", "rearranging share before the peak", False),
     ("d2min_prepeak_corr_length", "D2_min corr. length (diam.)", False),
+    ("nonaffine_prepeak_zero", "non-affine displ. first zero, before the peak (diam.)", False),
+    ("nonaffine_relax_zero", "non-affine displ. first zero, relaxation (diam.)", False),
     ("shear_modulus_relax", "shear modulus, relaxation", False),
     ("prefracture_damaged_fraction", "damaged before the fracture", False),
 ]

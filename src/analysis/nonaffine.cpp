@@ -62,6 +62,73 @@ double correlation_length(std::span<const double> x, std::span<const double> y, 
   return decay_length(c.r, c.g);
 }
 
+NonaffineDisplacements nonaffine_displacements(const MotionWindow& w) {
+  const std::size_t n = w.x0.size();
+  NonaffineDisplacements u;
+  u.ux.assign(n, nan), u.uy.assign(n, nan);
+  const double scale = w.lx1 / w.lx0;
+  auto image = [](double dx, double lx) { return dx - lx * std::nearbyint(dx / lx); };
+  std::vector<double> dx(n), dy(n);
+  double m = 0, sy = 0, sdx = 0, sdy = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!w.include[i]) continue;
+    dx[i] = image(w.x1[i] - (w.xlo + (w.x0[i] - w.xlo) * scale), w.lx1), dy[i] = w.y1[i] - w.y0[i];
+    m += 1, sy += w.y0[i], sdx += dx[i], sdy += dy[i];
+  }
+  if (m < 2) return u;
+  const double ym = sy / m, cx = sdx / m, cy = sdy / m;
+  double syy = 0, sxy = 0, syy1 = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (w.include[i]) {
+      const double e = w.y0[i] - ym;
+      syy += e * e, sxy += e * (dx[i] - cx), syy1 += e * (dy[i] - cy);
+    }
+  u.gx = syy > 0 ? sxy / syy : 0.0, u.gy = syy > 0 ? syy1 / syy : 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (w.include[i]) {
+      const double e = w.y0[i] - ym;
+      u.ux[i] = dx[i] - cx - u.gx * e, u.uy[i] = dy[i] - cy - u.gy * e;
+    }
+  return u;
+}
+
+namespace {
+// rms, decay length and first zero of C_u(r) of the displacement field, lengths over d.
+void displacement_correlation(const MotionWindow& w, double d, double range, NonaffineResult& res) {
+  res.u_rms = res.u_corr_length = res.u_zero = nan;
+  const NonaffineDisplacements u = nonaffine_displacements(w);
+  const std::size_t n = u.ux.size();
+  double s2 = 0, m = 0, ylo = std::numeric_limits<double>::infinity(), yhi = -ylo;
+  for (std::size_t i = 0; i < n; ++i)
+    if (w.include[i] && std::isfinite(u.ux[i])) {
+      s2 += u.ux[i] * u.ux[i] + u.uy[i] * u.uy[i], m += 1;
+      ylo = std::min(ylo, w.y0[i]), yhi = std::max(yhi, w.y0[i]);
+    }
+  if (m < 2) return;
+  res.u_rms = std::sqrt(s2 / m) / d;
+  range = std::min({range, 0.5 * w.lx0, 0.5 * (yhi - ylo)});
+  if (!(s2 > 0) || range < d) return;
+  // u as a complex number: bond_correlation's <Re u_i conj u_j> = <u_i . u_j>.
+  const double rms = std::sqrt(s2 / m);
+  std::vector<std::complex<double>> z(n, 0.0);
+  std::vector<std::uint8_t> in(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (w.include[i] && std::isfinite(u.ux[i])) z[i] = {u.ux[i] / rms, u.uy[i] / rms}, in[i] = 1;
+  const BondCorrelation c = bond_correlation(w.x0, w.y0, z, in, w.xlo, w.xlo + w.lx0, d, range);
+  res.u_corr_length = decay_length(c.r, c.g) / d;
+  res.u_zero = std::numeric_limits<double>::infinity();
+  double r_prev = nan, g_prev = nan;
+  for (std::size_t k = 0; k < c.r.size(); ++k) {
+    if (std::isnan(c.g[k])) continue;
+    if (c.g[k] < 0) {
+      res.u_zero = (std::isnan(g_prev) ? c.r[k] : r_prev + (c.r[k] - r_prev) * g_prev / (g_prev - c.g[k])) / d;
+      break;
+    }
+    r_prev = c.r[k], g_prev = c.g[k];
+  }
+}
+}  // namespace
+
 NonaffineResult nonaffine_motion(const MotionWindow& w, const NonaffineOptions& o) {
   const std::size_t n = w.x0.size();
   if (w.y0.size() != n || w.x1.size() != n || w.y1.size() != n || w.radius.size() != n || w.include.size() != n)
@@ -73,8 +140,10 @@ NonaffineResult nonaffine_motion(const MotionWindow& w, const NonaffineOptions& 
   for (std::size_t i = 0; i < n; ++i) d += 2.0 * w.radius[i] / static_cast<double>(n);
   if (n == 0 || !(d > 0)) {
     res.mean = res.median = res.p95 = res.rearranging = res.correlation_length = nan;
+    res.u_rms = res.u_corr_length = res.u_zero = nan;
     return res;
   }
+  displacement_correlation(w, d, o.range * d, res);
   // The neighbours in the reference state; each pair adds to both of its powders.
   const double reach = std::min(o.cutoff * d, 0.5 * w.lx0);
   const auto pairs = close_pairs(w.x0, w.y0, w.xlo, w.xlo + w.lx0, reach);

@@ -34,11 +34,26 @@ struct NonaffineResult {
   double mean = 0, median = 0, p95 = 0;  // of D2_min over the measured powders
   double rearranging = 0;                // share of them above the threshold
   double correlation_length = 0;         // of D2_min, in mean diameters (correlation_length below)
+  // The non-affine displacement field (nonaffine_displacements below): its rms in mean
+  // diameters, the decay length of its correlation C_u(r) = <u_i . u_j> / <|u|^2> and the
+  // first r where C_u < 0 (the size of the cooperatively moving regions), both in mean
+  // diameters (+inf: no decay, or no crossing, within the range).
+  double u_rms = 0, u_corr_length = 0, u_zero = 0;
 };
 
 // D2_min of each included powder. NaN statistics when none is measured. Throws
 // std::invalid_argument on inconsistent sizes.
 NonaffineResult nonaffine_motion(const MotionWindow& w, const NonaffineOptions& o);
+
+// Each included powder's displacement from state 0 to 1 minus the affine part of the whole
+// sample's: the width's change maps x (x0 -> xlo + (x0 - xlo) lx1 / lx0), and a fit of the
+// displacements linear in y0 (d = c + g (y0 - mean y0): the only affine field a box periodic
+// in x admits besides that) takes the rest. NaN where not included. The same units as x.
+struct NonaffineDisplacements {
+  std::vector<double> ux, uy;
+  double gx = 0, gy = 0;  // the fitted gradients d(dx)/dy (simple shear) and d(dy)/dy
+};
+NonaffineDisplacements nonaffine_displacements(const MotionWindow& w);
 
 // The correlation length of a scalar field v over the included powders (finite v):
 // C(r) = < dv_i dv_j > / < dv^2 >, dv = v - mean, over pairs at minimum-image distance r

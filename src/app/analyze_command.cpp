@@ -53,7 +53,15 @@ std::vector<std::pair<std::string, std::string>> summary_values(const std::strin
     const std::string tag = "\"" + k + "\": ";
     const auto at = text.find(tag);
     if (at == std::string::npos) continue;
-    const auto from = at + tag.size(), to = text.find_first_of(",\n}", from);
+    const auto from = at + tag.size();
+    std::size_t to = std::string::npos;
+    if (from < text.size() && text[from] == '"') {  // a string: to its closing quote, past escapes
+      for (std::size_t c = from + 1; c < text.size(); ++c)
+        if (text[c] == '\\') ++c;
+        else if (text[c] == '"') { to = c + 1; break; }
+    } else {
+      to = text.find_first_of(",\n}", from);
+    }
     out.emplace_back(k, text.substr(from, to == std::string::npos ? std::string::npos : to - from));
   }
   return out;
@@ -122,7 +130,11 @@ int analyze_command(const std::string& dir, const std::vector<std::string>& sets
     }
     // The non-affine motion before the shear-force peak needs the positions at the peak,
     // which only the running stage holds: kept from the run's summary.json.
-    x.carry_items(summary_values(dir, carried_motion_keys()));
+    // So are the run's own version, commit, host, wall time and threads (the analysing
+    // binary is named beside them: analyzed_by_commit).
+    auto keys = carried_motion_keys();
+    keys.insert(keys.end(), {"crumble_version", "crumble_commit", "host_cpu", "wall_seconds", "threads"});
+    x.carry_items(summary_values(dir, keys));
     x.reanalyze();
     log.info("updated {}/summary.json and crack_map.png", dir);
   } catch (const std::exception& e) {

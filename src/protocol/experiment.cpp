@@ -77,6 +77,9 @@ const char* const motion_windows[] = {"relax", "prepeak", "fracture"};
 std::vector<double> motion_values(const NonaffineResult& r) {
   return {r.mean, r.median, r.p95, r.rearranging, r.correlation_length};
 }
+// The non-affine displacement field of a window (analysis/nonaffine.hpp): nonaffine_W_S.
+const char* const displacement_stats[] = {"rms", "corr_length", "zero"};
+std::vector<double> displacement_values(const NonaffineResult& r) { return {r.u_rms, r.u_corr_length, r.u_zero}; }
 
 // Rows of timeseries.csv of the first run of rows of stage `type`: (strain, shear force).
 std::vector<std::pair<double, double>> stage_shear_rows(const std::string& path, const std::string& type) {
@@ -475,6 +478,8 @@ std::vector<std::string> motion_keys() {
   std::vector<std::string> k;
   for (const char* w : motion_windows)
     for (const char* s : motion_stats) k.push_back(fmt::format("d2min_{}_{}", w, s));
+  for (const char* w : motion_windows)
+    for (const char* s : displacement_stats) k.push_back(fmt::format("nonaffine_{}_{}", w, s));
   k.push_back("shear_modulus_relax");
   k.push_back("shear_modulus_fracture");
   return k;
@@ -483,6 +488,7 @@ std::vector<std::string> motion_keys() {
 std::vector<std::string> carried_motion_keys() {
   std::vector<std::string> k;
   for (const char* s : motion_stats) k.push_back(fmt::format("d2min_prepeak_{}", s));
+  for (const char* s : displacement_stats) k.push_back(fmt::format("nonaffine_prepeak_{}", s));
   k.push_back("shear_modulus_fracture");
   return k;
 }
@@ -511,6 +517,9 @@ void Experiment::record_motion() {
     const std::vector<double> vals = r ? motion_values(*r) : std::vector<double>(5, NAN);
     for (std::size_t k = 0; k < vals.size(); ++k)
       v.emplace_back(fmt::format("d2min_{}_{}", window, motion_stats[k]), vals[k]);
+    const std::vector<double> u = r ? displacement_values(*r) : std::vector<double>(3, NAN);
+    for (std::size_t k = 0; k < u.size(); ++k)
+      v.emplace_back(fmt::format("nonaffine_{}_{}", window, displacement_stats[k]), u[k]);
   };
   // The analysed stage and the one before it (the relaxation in the paper's protocol).
   std::size_t k = 0;
@@ -592,6 +601,11 @@ void Experiment::record_motion() {
                                 val("d2min_prepeak_rearranging"), val("d2min_prepeak_corr_length")),
             val("d2min_fracture_mean"), val("d2min_fracture_rearranging"), val("d2min_fracture_corr_length"),
             val("shear_modulus_relax"), val("shear_modulus_fracture"), ps_.real("analysis.modulus_strain"));
+  log_.info("non-affine displacements (the sample's affine part removed): relaxation rms {:.3g}, correlation "
+            "length {:.3g}, first zero {:.3g}; the fracture rms {:.3g}, correlation length {:.3g}, first zero {:.3g} "
+            "(diameters)",
+            val("nonaffine_relax_rms"), val("nonaffine_relax_corr_length"), val("nonaffine_relax_zero"),
+            val("nonaffine_fracture_rms"), val("nonaffine_fracture_corr_length"), val("nonaffine_fracture_zero"));
 }
 
 void Experiment::progress_row() {
@@ -659,16 +673,25 @@ void Experiment::write_summary(double wall_total) {
                                     .text();
   }
   stages += "]";
+  // crumble analyze: the run's own version, commit, host, wall time and threads stay (its
+  // summary.json's, carried), and the analysing binary is named beside them.
+  auto carried = [&](const char* key, const std::string& now) {
+    for (const auto& [k, v] : carried_)
+      if (k == key) return v;
+    return now;
+  };
+  const bool reanalysed = !carried("crumble_commit", "").empty();
   JsonObject j;
-  j.str("crumble_version", CRUMBLE_VERSION)
-      .str("crumble_commit", build_commit())
-      .str("host_cpu", host_cpu().label())
-      .integer("particles", static_cast<std::int64_t>(e_.p.size()))
+  j.raw("crumble_version", carried("crumble_version", json_str(CRUMBLE_VERSION)))
+      .raw("crumble_commit", carried("crumble_commit", json_str(build_commit())))
+      .raw("host_cpu", carried("host_cpu", json_str(host_cpu().label())));
+  if (reanalysed) j.str("analyzed_by_commit", build_commit());
+  j.integer("particles", static_cast<std::int64_t>(e_.p.size()))
       .num("dt", e_.set.dt)
       .integer("steps", e_.step_count)
       .num("sim_time", e_.time)
-      .num("wall_seconds", wall_total)
-      .integer("threads", omp_get_max_threads())
+      .raw("wall_seconds", carried("wall_seconds", json_num(wall_total)))
+      .raw("threads", carried("threads", std::to_string(omp_get_max_threads())))
       .raw("stages", stages)
       .num("free_area_fraction", st_.free_area >= 0 ? st_.free_area : NAN)
       .num("mean_coordination", st_.coordination >= 0 ? st_.coordination : NAN)

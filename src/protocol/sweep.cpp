@@ -302,6 +302,7 @@ std::vector<std::string> write_sweep_tables(const SweepPlan& plan, bool partial)
                                          "crystalline_fraction",  "local_free_area_sd",       "large_hole_fraction",
                                          "coordination_excess",   "rattler_fraction",         "d2min_relax_mean",
                                          "d2min_prepeak_mean",    "d2min_prepeak_rearranging", "d2min_prepeak_corr_length",
+                                         "nonaffine_relax_zero",  "nonaffine_prepeak_zero",  "nonaffine_fracture_zero",
                                          "shear_modulus_relax"};
   std::ofstream bp(fs::path(plan.out) / "breakpoints.csv");
   bp << "chi,delta_g,slope_left,slope_right,rms,points,y_break,delta_g_boot_mean,delta_g_boot_sd,delta_g_p16,"

@@ -47,6 +47,43 @@ TEST(AnalysisNonaffine, AnAffineDeformationIsNotNonaffine) {
   for (const double d : r.d2min) EXPECT_LT(d, 1e-24);
   EXPECT_LT(r.mean, 1e-24);
   EXPECT_DOUBLE_EQ(r.rearranging, 0.0);
+  // The displacement field: the width's change and a field linear in y are affine.
+  EXPECT_LT(r.u_rms, 1e-12);
+}
+
+TEST(AnalysisNonaffine, AnAddedFieldGivesItsRmsInTheDisplacements) {
+  // Simple shear with a squeeze, plus a random displacement of each powder: the
+  // non-affine displacements are that field (less its mean and its part linear in y, four
+  // numbers of 480), and the fitted gradients are the map's.
+  Crystal c;
+  c.map(1.0, 0.25, 0.0, 0.97);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> e(-0.02, 0.02);
+  double s2 = 0;
+  for (std::size_t i = 0; i < c.x1.size(); ++i) {
+    const double ex = e(rng), ey = e(rng);
+    c.x1[i] += ex, c.y1[i] += ey, s2 += ex * ex + ey * ey;
+  }
+  const NonaffineResult r = nonaffine_motion(c.window(), NonaffineOptions{});
+  EXPECT_NEAR(r.u_rms, std::sqrt(s2 / 240.0), 0.01 * std::sqrt(s2 / 240.0));
+  const NonaffineDisplacements u = nonaffine_displacements(c.window());
+  EXPECT_NEAR(u.gx, 0.25, 2e-3);
+  EXPECT_NEAR(u.gy, -0.03, 2e-3);
+  // An uncorrelated field: C_u falls below zero within the first bins.
+  EXPECT_LT(r.u_zero, 2.5);
+}
+
+TEST(AnalysisNonaffine, AWaveOfDisplacementsCrossesZeroWhereTheBesselFunctionDoes) {
+  // u = (cos(2 pi y / lambda), 0) on a hexagonal crystal of 80 x 60: over pairs at distance r
+  // in every direction C_u(r) = J0(2 pi r / lambda), whose first zero is at 2.4048 lambda / (2 pi).
+  const test::Lattice l = test::hexagonal(80, 60, 1.0, 0.5);
+  const double lambda = 20.0, k = 2.0 * std::acos(-1.0) / lambda;
+  std::vector<double> x1 = l.x, y1 = l.y;
+  for (std::size_t i = 0; i < l.x.size(); ++i) x1[i] += 0.01 * std::cos(k * l.y[i]);
+  const std::vector<std::uint8_t> all(l.x.size(), 1);
+  const NonaffineResult r = nonaffine_motion({l.x, l.y, x1, y1, l.r, all, 0.0, 80.0, 80.0}, NonaffineOptions{});
+  EXPECT_NEAR(r.u_zero, 2.4048 / k, 0.4);
+  EXPECT_GT(r.u_corr_length, 2.0);
 }
 
 TEST(AnalysisNonaffine, ADisplacedPowderOnAnAffineMapGivesItsKnownResidual) {

@@ -165,13 +165,26 @@ TEST(AnalyzeCommand, MotionIsRecomputedFromTheEndCheckpointsOrKept) {
   fs::create_directories(d);
   const fs::path run = crumble::test::short_run(d);
   const auto first = slurp(run / "summary.json");
-  const char* again_keys[] = {"d2min_relax_mean",    "d2min_relax_p95",    "d2min_fracture_mean",
-                              "d2min_fracture_median", "d2min_prepeak_mean", "d2min_prepeak_rearranging"};
+  const char* again_keys[] = {"d2min_relax_mean",      "d2min_relax_p95",           "d2min_fracture_mean",
+                              "d2min_fracture_median", "d2min_prepeak_mean",        "d2min_prepeak_rearranging",
+                              "nonaffine_relax_rms",   "nonaffine_fracture_rms",    "nonaffine_fracture_corr_length",
+                              "nonaffine_prepeak_rms", "wall_seconds",              "threads"};
+  ASSERT_GT(crumble::test::json_number(first, "nonaffine_fracture_rms"), 0) << first;
+  // The run's own commit and host stay (here: as if an older binary had made it); the
+  // analysing binary is named beside them.
+  const auto c = first.find("\"crumble_commit\": \"") + 19, h = first.find("\"host_cpu\": \"") + 13;
+  ASSERT_LT(c, h);
+  const std::string older =
+      first.substr(0, c) + "Z" + first.substr(c + 1, h - c - 1) + "Host, with a comma: " + first.substr(h);
+  std::ofstream(run / "summary.json") << older;
   auto r = sh("analyze " + run.string());
   ASSERT_EQ(r.code, 0) << r.out;
   const auto again = slurp(run / "summary.json");
   for (const char* k : again_keys)
     EXPECT_EQ(crumble::test::json_number(again, k), crumble::test::json_number(first, k)) << k;
+  EXPECT_NE(again.find("\"crumble_commit\": \"Z"), std::string::npos) << again;
+  EXPECT_NE(again.find("\"host_cpu\": \"Host, with a comma: "), std::string::npos) << again;
+  EXPECT_NE(again.find("\"analyzed_by_commit\": \""), std::string::npos) << again;
   r = sh("analyze " + run.string() + " --set analysis.d2min_threshold=0");
   ASSERT_EQ(r.code, 0) << r.out;
   const auto set = slurp(run / "summary.json");

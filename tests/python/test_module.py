@@ -2,6 +2,7 @@
 # the experiment by stage, by steps and whole (bit-identical to `crumble run`), the
 # state as numpy views, and the analysis giving the numbers of summary.json.
 import json
+import math
 import os
 import pathlib
 
@@ -250,6 +251,10 @@ def test_nonaffine_motion_and_modulus_on_arrays(tiny_run):
     for k in ("mean", "median", "p95", "rearranging", "corr_length"):
         v = s["d2min_fracture_" + k]
         assert (m[k] is None and v is None) or m[k] == pytest.approx(v, rel=1e-12), k
+    for k in ("rms", "corr_length", "zero"):  # the non-affine displacement field
+        v, mine = s["nonaffine_fracture_" + k], m["u_" + k]
+        assert (v is None and (mine is None or math.isinf(mine))) or mine == pytest.approx(v, rel=1e-12), k
+    assert s["nonaffine_fracture_rms"] > 0
     # A hexagonal crystal under simple shear: no non-affine motion.
     i, j = np.meshgrid(np.arange(12), np.arange(8))
     x = (i + 0.5 * (j % 2)).ravel().astype(float)
