@@ -35,6 +35,15 @@ snapshot_interval = 2.0e-4
 """
 
 
+def write_table(path, keys, rows):
+    """A CSV file with a header row (a synthetic sweep.csv for the report tools' tests)."""
+    import csv
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(keys)
+        w.writerows(rows)
+
+
 def run_crumble(args, **kw):
     """Runs `crumble ARGS`; returns the CompletedProcess (stdout and stderr as text)."""
     return subprocess.run([CRUMBLE, *args], capture_output=True, text=True, **kw)

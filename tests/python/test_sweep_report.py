@@ -5,6 +5,8 @@ import os
 import subprocess
 import sys
 
+from conftest import write_table
+
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCRIPT = os.path.join(REPO, "tools", "sweep_report.py")
 KEYS = ["chi", "delta", "seed", "run_dir", "status", "fractal_dimension", "free_area_fraction",
@@ -20,10 +22,7 @@ def write_sweep(d):
         [1, 0, 4, "d", "failed"] + [""] * 8,
         [1, 3, 1, "e", "done", 1.8, 0.13, 0.1, 900, 5, 0.5, "", 0.2],
     ]
-    with open(os.path.join(d, "sweep.csv"), "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(KEYS)
-        w.writerows(rows)
+    write_table(os.path.join(d, "sweep.csv"), KEYS, rows)
     with open(os.path.join(d, "breakpoints.csv"), "w") as f:
         f.write("chi,delta_g,slope_left,slope_right,rms,points,y_break,delta_g_boot_mean,delta_g_boot_sd,"
                 "delta_g_p16,delta_g_p84,boot_samples\n")

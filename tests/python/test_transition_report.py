@@ -8,6 +8,7 @@ import subprocess
 import sys
 
 import pytest
+from conftest import write_table
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCRIPT = os.path.join(REPO, "tools", "transition_report.py")
@@ -31,10 +32,7 @@ def write_sweep(d):
         [1, 3, 2, "f", "done", 1.6, 0.15, 0.0, 0.0, 0.50],
         [1, 3, 3, "g", "failed"] + [""] * 5,
     ]
-    with open(os.path.join(d, "sweep.csv"), "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(KEYS)
-        w.writerows(rows)
+    write_table(os.path.join(d, "sweep.csv"), KEYS, rows)
     with open(os.path.join(d, "breakpoints.csv"), "w") as f:
         f.write("chi,delta_g,slope_left,slope_right,rms,points,y_break,delta_g_boot_mean,delta_g_boot_sd,"
                 "delta_g_p16,delta_g_p84,boot_samples,measure,delta_aicc,smooth_degree,kink_share,kink_breakpoint,"
@@ -96,10 +94,7 @@ def test_the_interior_runs_get_their_own_verdict(tmp_path):
         for seed, eps in ((1, -0.004), (2, 0.0), (3, 0.004)):
             rows.append([1, d, seed, f"r{d}_{seed}", "done", 1.0 + 0.3 * max(0.0, d - 1.0) + eps, 0.1, 0.0, 0.0, 0.9])
         rows.append([1, d, 9, f"b{d}", "done", 0.5 + 0.1 * d * d, 0.1, 0.9, 0.0, 0.9])
-    with open(tmp_path / "sweep.csv", "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(KEYS)
-        w.writerows(rows)
+    write_table(tmp_path / "sweep.csv", KEYS, rows)
     r = subprocess.run([sys.executable, SCRIPT, str(tmp_path), "--no-figure"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     md = (tmp_path / "transition" / "transition.md").read_text()
