@@ -44,6 +44,15 @@ def write_table(path, keys, rows):
         w.writerows(rows)
 
 
+# breakpoints.csv with the measure columns (as `crumble sweep` writes it): S_f's row and
+# D_f's, a smooth S_f and a sudden D_f at chi 1.
+SHAPE_BREAKPOINTS = (
+    "chi,delta_g,slope_left,slope_right,rms,points,y_break,delta_g_boot_mean,delta_g_boot_sd,delta_g_p16,"
+    "delta_g_p84,boot_samples,measure,delta_aicc,smooth_degree,kink_share,kink_breakpoint,kink_breakpoint_sd\n"
+    "1,0.98,0.0001,0.009,0.001,10,0.1,1.05,0.2,0.8,1.3,1000,free_area_fraction,-1.5,2,0.3,0.9,0.4\n"
+    "1,1.1,0.01,0.3,0.05,10,1.2,1.1,0.1,1,1.25,1000,fractal_dimension,6.25,3,0.91,1.05,0.12\n")
+
+
 def run_crumble(args, **kw):
     """Runs `crumble ARGS`; returns the CompletedProcess (stdout and stderr as text)."""
     return subprocess.run([CRUMBLE, *args], capture_output=True, text=True, **kw)

@@ -5,7 +5,7 @@ import os
 import subprocess
 import sys
 
-from conftest import write_table
+from conftest import SHAPE_BREAKPOINTS, write_table
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCRIPT = os.path.join(REPO, "tools", "sweep_report.py")
@@ -32,11 +32,7 @@ def write_sweep(d):
 def write_shape_breakpoints(d):
     """breakpoints.csv with the measure columns: S_f's row and D_f's (sudden or gradual)."""
     with open(os.path.join(d, "breakpoints.csv"), "w") as f:
-        f.write("chi,delta_g,slope_left,slope_right,rms,points,y_break,delta_g_boot_mean,delta_g_boot_sd,"
-                "delta_g_p16,delta_g_p84,boot_samples,measure,delta_aicc,smooth_degree,kink_share,kink_breakpoint,"
-                "kink_breakpoint_sd\n")
-        f.write("1,0.98,0.0001,0.009,0.001,10,0.1,1.05,0.2,0.8,1.3,1000,free_area_fraction,-1.5,2,0.3,0.9,0.4\n")
-        f.write("1,1.1,0.01,0.3,0.05,10,1.2,1.1,0.1,1,1.25,1000,fractal_dimension,6.25,3,0.91,1.05,0.12\n")
+        f.write(SHAPE_BREAKPOINTS)
 
 
 def test_means_sds_end_and_breakpoints(tmp_path):
