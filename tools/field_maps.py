@@ -26,9 +26,11 @@ import sys
 import numpy as np
 
 
-def by_id(p, key):
-    out = np.empty(len(p["id"]), dtype=np.asarray(p[key]).dtype)
-    out[p["id"]] = p[key]
+def by_id(ids, values):
+    """values (one per slot) reordered by powder id."""
+    values = np.asarray(values)
+    out = np.empty(len(ids), dtype=values.dtype)
+    out[ids] = values
     return out
 
 
@@ -40,24 +42,25 @@ def fields(run_dir):
     ps = start.params
     p0, pc, p1 = start.particles(copy=True), comp.particles(copy=True), end.particles(copy=True)
     n = len(p0["id"])
-    f = {k: by_id(p0, k) for k in ("x", "y", "radius", "group")}
+    f = {k: by_id(p0["id"], p0[k]) for k in ("x", "y", "radius", "group")}
     f["id"] = np.arange(n)
     pack = start.measure_packing()
     for k in ("psi6", "local_free_area"):
-        f[k] = by_id({"id": p0["id"], k: np.asarray(pack["fields"][k], dtype=float)}, k)
+        f[k] = by_id(p0["id"], np.asarray(pack["fields"][k], dtype=float))
     free = (f["group"] == 0).astype(np.uint8)
     opts = dict(cutoff=ps["analysis.d2min_cutoff"], threshold=ps["analysis.d2min_threshold"],
                 range=ps["analysis.d2min_range"])
 
     def d2min(a, abox, b, bbox):
-        m = crumble.nonaffine_motion(by_id(a, "x"), by_id(a, "y"), by_id(b, "x"), by_id(b, "y"), f["radius"], free,
+        m = crumble.nonaffine_motion(by_id(a["id"], a["x"]), by_id(a["id"], a["y"]), by_id(b["id"], b["x"]),
+                                     by_id(b["id"], b["y"]), f["radius"], free,
                                      bbox[0], abox[1] - abox[0], bbox[1] - bbox[0], **opts)
         return np.asarray(m["d2min"], dtype=float), m
 
     f["d2min_relax"], m_relax = d2min(pc, comp.box, p0, start.box)
     f["d2min_fracture"], m_frac = d2min(p0, start.box, p1, end.box)
     kept = end.analyze()["cracks"]["kept"]
-    f["crack"] = by_id({"id": p1["id"], "k": np.asarray(kept, dtype=np.uint8)}, "k")
+    f["crack"] = by_id(p1["id"], np.asarray(kept, dtype=np.uint8))
     return f, start.box, {"relax": m_relax, "fracture": m_frac}
 
 

@@ -130,6 +130,7 @@ def interior_verdicts(interior, chis):
         import crumble
     except ImportError:
         return None
+    import numpy as np
     lines = ["| measure | chi | runs | delta AICc | kink share | breakpoint | verdict |",
              "| --- | --- | --- | --- | --- | --- | --- |"]
     for key, label, _ in MEASURES:
@@ -138,7 +139,6 @@ def interior_verdicts(interior, chis):
             pts = [(d, v) for d, v in pts if math.isfinite(v)]
             if len(pts) < 9 or len({d for d, _ in pts}) < 4:
                 continue
-            import numpy as np
             k = crumble.kink_or_smooth(np.array([d for d, _ in pts]), np.array([v for _, v in pts]), bootstrap=200)
             daic, share = k["delta_aicc"], k.get("kink_share", math.nan)
             word = "sudden (kink)" if daic > 2 and share > 0.5 else "kink weakly favoured" if daic > 0 else "gradual (smooth)"

@@ -26,6 +26,8 @@ struct Sums {
   }
 };
 
+double image(double dx, double lx) { return dx - lx * std::nearbyint(dx / lx); }  // minimum image in x
+
 double quantile(std::vector<double> v, double q) {  // linear between order statistics
   std::sort(v.begin(), v.end());
   const double h = q * static_cast<double>(v.size() - 1);
@@ -67,7 +69,6 @@ NonaffineDisplacements nonaffine_displacements(const MotionWindow& w) {
   NonaffineDisplacements u;
   u.ux.assign(n, nan), u.uy.assign(n, nan);
   const double scale = w.lx1 / w.lx0;
-  auto image = [](double dx, double lx) { return dx - lx * std::nearbyint(dx / lx); };
   std::vector<double> dx(n), dy(n);
   double m = 0, sy = 0, sdx = 0, sdy = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -147,7 +148,6 @@ NonaffineResult nonaffine_motion(const MotionWindow& w, const NonaffineOptions& 
   // The neighbours in the reference state; each pair adds to both of its powders.
   const double reach = std::min(o.cutoff * d, 0.5 * w.lx0);
   const auto pairs = close_pairs(w.x0, w.y0, w.xlo, w.xlo + w.lx0, reach);
-  auto image = [](double dx, double lx) { return dx - lx * std::nearbyint(dx / lx); };
   auto vectors = [&](std::uint32_t i, std::uint32_t j, double v[4]) {
     v[0] = image(w.x0[j] - w.x0[i], w.lx0), v[1] = w.y0[j] - w.y0[i];
     v[2] = image(w.x1[j] - w.x1[i], w.lx1), v[3] = w.y1[j] - w.y1[i];

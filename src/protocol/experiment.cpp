@@ -578,11 +578,8 @@ void Experiment::record_motion() {
   const bool carry = !stage_;  // crumble analyze: the stage, its positions at the peak and its sums are gone
   for (const auto& [key, val] : v) {
     std::string text = json_num(val);
-    if (carry && std::find(carried_keys.begin(), carried_keys.end(), key) != carried_keys.end()) {
-      text = "null";
-      for (const auto& [ck, cv] : carried_)
-        if (ck == key) text = cv;
-    }
+    if (carry && std::find(carried_keys.begin(), carried_keys.end(), key) != carried_keys.end())
+      text = carried_or(key, "null");
     analysis_items_.emplace_back(key, text);
   }
   auto val = [&](const std::string& key) {
@@ -629,8 +626,10 @@ void Experiment::progress_row() {
     if (!ref->empty()) {
       const auto vals = motion_values(motion_between(*ref, e_.p, e_.box));
       motion.clear();
-      for (std::size_t k = 0; k < vals.size(); ++k)
-        motion += (k ? "," : "") + (std::isfinite(vals[k]) ? fmt::format("{:.6g}", vals[k]) : std::string());
+      for (std::size_t k = 0; k < vals.size(); ++k) {
+        if (k) motion += ',';
+        if (std::isfinite(vals[k])) motion += fmt::format("{:.6g}", vals[k]);
+      }
     }
     ref->take(e_.p, e_.box.lx());
   }
@@ -649,6 +648,12 @@ void Experiment::progress_row() {
 void Experiment::reanalyze() {
   analyze_and_record();
   write_summary(st_.wall_before);
+}
+
+std::string Experiment::carried_or(const std::string& key, std::string otherwise) const {
+  for (const auto& [k, v] : carried_)
+    if (k == key) return v;
+  return otherwise;
 }
 
 void Experiment::write_summary(double wall_total) {
@@ -675,23 +680,18 @@ void Experiment::write_summary(double wall_total) {
   stages += "]";
   // crumble analyze: the run's own version, commit, host, wall time and threads stay (its
   // summary.json's, carried), and the analysing binary is named beside them.
-  auto carried = [&](const char* key, const std::string& now) {
-    for (const auto& [k, v] : carried_)
-      if (k == key) return v;
-    return now;
-  };
-  const bool reanalysed = !carried("crumble_commit", "").empty();
+  const bool reanalysed = !carried_or("crumble_commit", "").empty();
   JsonObject j;
-  j.raw("crumble_version", carried("crumble_version", json_str(CRUMBLE_VERSION)))
-      .raw("crumble_commit", carried("crumble_commit", json_str(build_commit())))
-      .raw("host_cpu", carried("host_cpu", json_str(host_cpu().label())));
+  j.raw("crumble_version", carried_or("crumble_version", json_str(CRUMBLE_VERSION)))
+      .raw("crumble_commit", carried_or("crumble_commit", json_str(build_commit())))
+      .raw("host_cpu", carried_or("host_cpu", json_str(host_cpu().label())));
   if (reanalysed) j.str("analyzed_by_commit", build_commit());
   j.integer("particles", static_cast<std::int64_t>(e_.p.size()))
       .num("dt", e_.set.dt)
       .integer("steps", e_.step_count)
       .num("sim_time", e_.time)
-      .raw("wall_seconds", carried("wall_seconds", json_num(wall_total)))
-      .raw("threads", carried("threads", std::to_string(omp_get_max_threads())))
+      .raw("wall_seconds", carried_or("wall_seconds", json_num(wall_total)))
+      .raw("threads", carried_or("threads", std::to_string(omp_get_max_threads())))
       .raw("stages", stages)
       .num("free_area_fraction", st_.free_area >= 0 ? st_.free_area : NAN)
       .num("mean_coordination", st_.coordination >= 0 ? st_.coordination : NAN)

@@ -108,6 +108,8 @@ class Experiment {
   std::vector<std::pair<double, std::string>> pvd_;  // (time, file) of snapshots
   std::vector<std::pair<std::string, std::string>> analysis_items_;
   std::vector<std::pair<std::string, std::string>> carried_;  // carry_items()
+  // The carried JSON text of key, or `otherwise` when it was not carried.
+  std::string carried_or(const std::string& key, std::string otherwise) const;
   // The powders when the analysed stage began in this session (not in checkpoints: a
   // resumed run reads them from the previous stage's end checkpoint instead).
   std::optional<std::pair<Particles, Box>> start_packing_;
