@@ -3,16 +3,43 @@
 # "asan": g++, -O2 -g, -fsanitize=address,undefined, UBSan errors fatal; tests/ and the
 # crumble binary they run are both instrumented). Leak checks are on; the suppressions
 # in tools/sanitizer/lsan.supp cover Open MPI's own allocations only.
-# Skipped, because they are inherently too slow under ASan (documented in
-# docs/reliability.md): Compress.SettleShrinksTheCrystalToOverlapD0UnderPe, a physics test
-# of 600,000 steps whose code paths the other settle tests run under ASan.
-# CRUMBLE_ASAN_EXCLUDE (a ctest -E regex) replaces the list.
+# Left out by default, because each replays whole staged runs (tens of thousands of steps)
+# whose code the shorter cases run under ASan too, and together they took most of CI's
+# 5,400 s (docs/reliability.md lists them with their ASan times and the cases that cover
+# their code): see slow_under_asan below. CRUMBLE_ASAN_EXCLUDE (a ctest -E regex)
+# replaces the list; CRUMBLE_ASAN_EXCLUDE="" runs everything.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${CRUMBLE_JOBS:-$(nproc)}"
 cmake --preset asan >/dev/null
 cmake --build build/asan -j"$jobs"
 args=(--preset asan -j"$jobs")
-exclude="${CRUMBLE_ASAN_EXCLUDE-Compress\.SettleShrinksTheCrystalToOverlapD0UnderPe}"
+slow_under_asan=(  # seconds under ASan, Xeon Skylake-SP host, 2 jobs
+  'Compress\.SettleShrinksTheCrystalToOverlapD0UnderPe'        # 600,000 steps
+  'Compress\.SettleContinuesExactlyFromACheckpointInsideIt'    # 265
+  'Compress\.ContinuesExactlyFromAMidStageCheckpoint'          # 61
+  'Compress\.IsotropicBringsBothPressuresToPe'                 # 122
+  'Compress\.AffineReachesPePressureAndRest'                   # 117
+  'Compress\.MotionCriterionSeesRestThroughChatter'            # 72
+  'Compress\.IsotropicClosesAHexagonalGridIntoACrystal'        # 61
+  'Experiment\.LookAheadGivesTheSameRunAsWithout'              # 271
+  'Experiment\.KilledAndResumedEqualsUninterrupted'            # 231
+  'Experiment\.FractureSaturationEndIsTheFirstSaturatedProgressRow'  # 145
+  'Experiment\.RampedRelaxationContinuesExactlyFromAMidStageCheckpoint'  # 107
+  'Experiment\.SplitDriveMovesBothLayersAtHalfTheRelativeSpeed'  # 105
+  'Experiment\.SaturationCountsSurviveAStopAndResume'          # 99
+  'Experiment\.FractureEndStrainRunsOnAndRecordsTheDrop'       # 83
+  'MovieCommand\.BrokenContactsOfAFracturedSample'             # 169
+  'SweepStop\.'                                                # 215, 253
+  'Sweep\.FinishedRunsAreKeptAndBadKeysRefused'                # 51
+  'Sweep\.FromAnotherSweepsCheckpoints'                        # 78
+  'Sweep\.SerialAndTwoMpiRanksGiveTheSameTable'                # 75
+  'AnalyzeCommand\.CrackReferenceOfAnotherStageEqualsTheRunWithIt'  # 87
+  'AnalyzeCommand\.RecomputesWithOtherThresholds'              # 46
+  'AnalyzeCommand\.PackingMeasuresReadTheRelaxationsEnd'       # 43
+  '^CaseMessages$'                                              # 326: messages (fuzz_config reads cases)
+  '^InstallPrefix$' '^DebPackage$'                              # 98, 40: packaging
+)
+exclude="${CRUMBLE_ASAN_EXCLUDE-$(IFS='|'; echo "${slow_under_asan[*]}")}"
 [ -n "$exclude" ] && args+=(-E "$exclude")
 ctest "${args[@]}"
