@@ -70,6 +70,12 @@ endif()
 add_executable(crumble src/app/main.cpp)
 target_link_libraries(crumble PRIVATE crumble_lib)
 
+option(CRUMBLE_LAMMPS "Build pair_style crumble and crumble-lmp when liblammps-dev is found" ON)
+set(CRUMBLE_HAVE_LAMMPS OFF)
+if(CRUMBLE_LAMMPS)
+  add_subdirectory(lammps)
+endif()
+
 set(CRUMBLE_PYMODULE OFF)
 if(CRUMBLE_PYTHON_MODULE)
   add_subdirectory(python)

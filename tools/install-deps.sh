@@ -9,7 +9,8 @@ pkgs=(cmake g++ make pkg-config git libgtest-dev googletest libbenchmark-dev lib
       libxxhash-dev voro++-dev clang libclang-rt-14-dev)
 # libxxhash-dev: checkpoint checksums. voro++-dev: the radical tessellation of the packing measures. clang + libclang-rt-14-dev: the libFuzzer targets
 # (tools/fuzz.sh). g++'s AddressSanitizer/UBSan runtimes (libasan8, libubsan1) come with g++.
-optional=(python3-dev pybind11-dev python3-pytest python3-vtk9 lammps ffmpeg)
+optional=(python3-dev pybind11-dev python3-pytest python3-vtk9 lammps liblammps-dev ffmpeg)
+# liblammps-dev: pair_style crumble and crumble-lmp (lammps/, docs/lammps.md) and their tests
 missing() {
   local out=()
   for p in "$@"; do
