@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB_RECURSE CRUMBLE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER CRUMBLE_TEST_SOURCES EXCLUDE REGEX ".*/tests/lammps/.*")  # their own executable, below
 add_executable(crumble_tests ${CRUMBLE_TEST_SOURCES})
 target_include_directories(crumble_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(crumble_tests PRIVATE crumble_lib GTest::gtest GTest::gtest_main)
@@ -66,3 +67,15 @@ crumble_pytest(PyPaperReport test_paper_report.py)
 crumble_pytest(PyBoxWindow test_box_window.py MODULES matplotlib)
 crumble_pytest(PyReanalyze test_reanalyze.py)
 crumble_pytest(PyScreeningReport test_screening_report.py)
+
+# pair_style crumble in LAMMPS (tests/lammps): only where liblammps-dev was found.
+if(CRUMBLE_HAVE_LAMMPS)
+  add_subdirectory(lammps)
+else()
+  message(WARNING "tests LammpsTwoBody, LammpsPacking.np1, LammpsPacking.np2, LammpsDriver will be SKIPPED: "
+                  "missing liblammps-dev (tools/install-deps.sh installs it)")
+  foreach(name LammpsTwoBody LammpsPacking.np1 LammpsPacking.np2 LammpsDriver)
+    add_test(NAME ${name} COMMAND sh -c "echo 'SKIPPED: ${name} needs liblammps-dev'; exit 77")
+    set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
+  endforeach()
+endif()
