@@ -1,6 +1,8 @@
 # pair_style crumble for LAMMPS and the crumble-lmp driver: built only where Debian's
 # liblammps-dev (LAMMPS 2022) is installed (tools/install-deps.sh, optional).
-find_package(LAMMPS QUIET CONFIG)
+if(MPI_CXX_FOUND)  # LAMMPSConfig.cmake requires MPI
+  find_package(LAMMPS QUIET CONFIG)
+endif()
 if(NOT LAMMPS_FOUND OR NOT MPI_CXX_FOUND)
   set(CRUMBLE_HAVE_LAMMPS OFF PARENT_SCOPE)
   message(STATUS "liblammps-dev or MPI not found: crumble-lmp and its tests are not built")

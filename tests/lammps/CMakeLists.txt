@@ -12,7 +12,9 @@ add_test(NAME LammpsPacking.np1 COMMAND crumble_lammps_tests --gtest_filter=Lamm
 add_test(NAME LammpsPacking.np2
          COMMAND mpirun --allow-run-as-root --oversubscribe -np 2 $<TARGET_FILE:crumble_lammps_tests>
                  --gtest_filter=LammpsPacking.*:LammpsRanks.* WORKING_DIRECTORY ${run})
-set_tests_properties(LammpsTwoBody LammpsPacking.np1 LammpsPacking.np2 PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
+set_tests_properties(LammpsTwoBody LammpsPacking.np1 PROPERTIES TIMEOUT 900 ENVIRONMENT OMP_NUM_THREADS=1)
+# The rank waiting for rank 0's reference run yields the core instead of spinning.
+set_tests_properties(LammpsPacking.np2 PROPERTIES TIMEOUT 900 ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_MCA_mpi_yield_when_idle=1")
 # The driver as lmp: -in, -var, -log, under mpirun (the pair across the two ranks' boundary).
 add_test(NAME LammpsDriver
          COMMAND mpirun --allow-run-as-root --oversubscribe -np 2 $<TARGET_FILE:crumble-lmp>
@@ -20,3 +22,8 @@ add_test(NAME LammpsDriver
          WORKING_DIRECTORY ${run})
 set_tests_properties(LammpsDriver PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "crumble-lmp check passed"
                      FAIL_REGULAR_EXPRESSION "FAILED;ERROR")
+# Under AddressSanitizer: no leak check (liblammps and Open MPI keep what they allocate until exit).
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  set_tests_properties(LammpsTwoBody LammpsPacking.np1 LammpsPacking.np2 LammpsDriver PROPERTIES
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_MCA_mpi_yield_when_idle=1;ASAN_OPTIONS=detect_leaks=0:detect_stack_use_after_return=1")
+endif()

@@ -162,10 +162,14 @@ void forces_equal_reference(int dim) {
   const bool me0 = lmptest::rank() == 0;     // crumble's side runs on rank 0
   for (const std::string branch : {"velocity", "unloading"})
     for (const std::string cap : {"magnitude", "shifted", "repulsive"}) {
+      // On more ranks the law is the same code: one cap per branch rule (crumble's side is serial).
+      if (lmptest::ranks() > 1 && cap != "magnitude") continue;
       Session s(fmt::format("log_packing{}d_{}_{}_np{}.lammps", dim, branch, cap, lmptest::ranks()));
       s.run(setup_commands(data, branch, cap, dim));
       s.run("run 0 post no");
       Replay r(st, s.gather("rmass", 1), law(branch, cap));
+      // The control (once per branch rule): the same replay with the history dropped.
+      const bool with_control = cap == "magnitude";
       Replay control(st, s.gather("rmass", 1), law(branch, cap));
       control.forget = true;
       Diff worst;
@@ -178,7 +182,7 @@ void forces_equal_reference(int dim) {
         }
         for (int j = 0; j < 50; ++j) {
           contacts = r.step();
-          control.step();
+          if (with_control) control.step();
         }
         const Diff d = compare(s, r);
         worst.force = std::max(worst.force, d.force / d.fscale);
@@ -191,14 +195,16 @@ void forces_equal_reference(int dim) {
       EXPECT_LT(worst.force, 1e-10) << branch << " " << cap;
       EXPECT_LT(worst.torque, 1e-10) << branch << " " << cap;
       // The comparison sees the history: without it the forces differ at once.
-      EXPECT_GT(c.torque / c.tscale, 1e-2) << branch << " " << cap;
+      if (with_control) {
+        EXPECT_GT(c.torque / c.tscale, 1e-2) << branch << " " << cap;
+      }
       EXPECT_GT(contacts, 800u);
       EXPECT_EQ(sliding, contacts);
       std::printf(
           "%dD, %d ranks, %s/%s: %zu contacts after %d steps; largest difference / largest value: force %.2e, "
-          "torque %.2e (history dropped: torque %.2e)\n",
+          "torque %.2e%s\n",
           dim, lmptest::ranks(), branch.c_str(), cap.c_str(), contacts, steps, worst.force, worst.torque,
-          c.torque / c.tscale);
+          with_control ? fmt::format(" (history dropped: torque {:.2e})", c.torque / c.tscale).c_str() : "");
     }
   // Each branch rule and cap changes the forces (the packing has capped and departing contacts).
   auto differ = [&](std::size_t u, std::size_t v) {
@@ -216,6 +222,85 @@ void forces_equal_reference(int dim) {
 
 TEST(LammpsPacking, ForcesEqualTheReferenceKernel) { forces_equal_reference(2); }
 TEST(LammpsPacking, ForcesEqualTheReferenceKernelIn3D) { forces_equal_reference(3); }
+
+// An 8 x 8 cluster of the packing, free, in a plane tilted in a 3D box: LAMMPS's 3D law
+// on the rotated state (positions, velocities, spins R (0, 0, w)) gives R times the 2D
+// reference's forces and torques: the vector spring, turned with its contact plane,
+// holds in any orientation.
+TEST(LammpsPacking, ForcesEqualTheReferenceKernelInATiltedPlane) {
+  State st = grid_state(8);
+  st.lx = st.ly = 1.0;  // crumble's box: no periodic image within reach
+  double R[3][3];
+  {
+    const double u[3] = {1 / std::sqrt(14.0), 2 / std::sqrt(14.0), 3 / std::sqrt(14.0)}, c = std::cos(0.7),
+                 sn = std::sin(0.7);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        R[i][j] = (i == j ? c : 0.0) + (1 - c) * u[i] * u[j] +
+                  sn * (i == j ? 0.0 : ((j - i + 3) % 3 == 1 ? -u[3 - i - j] : u[3 - i - j]));
+  }
+  auto rot = [&](double x, double y, double z, int i) { return R[i][0] * x + R[i][1] * y + R[i][2] * z; };
+  const double cx = 8 * 0.99 * a0, cy = cx;
+  const std::string data = data_file("tilted");
+  if (lmptest::rank() == 0) {
+    FILE* f = std::fopen(data.c_str(), "w");
+    std::fprintf(f,
+                 "crumble cluster\n\n%d atoms\n1 atom types\n-3e-3 3e-3 xlo xhi\n-3e-3 3e-3 ylo yhi\n"
+                 "-3e-3 3e-3 zlo zhi\n\nAtoms # sphere\n\n",
+                 st.n);
+    for (int k = 0; k < st.n; ++k)
+      std::fprintf(f, "%d 1 %.17g %.17g %.17g %.17g %.17g\n", k + 1, 2 * st.a[k], rho,
+                   rot(st.x[k] - cx, st.y[k] - cy, 0, 0), rot(st.x[k] - cx, st.y[k] - cy, 0, 1),
+                   rot(st.x[k] - cx, st.y[k] - cy, 0, 2));
+    std::fprintf(f, "\nVelocities\n\n");
+    for (int k = 0; k < st.n; ++k)
+      std::fprintf(f, "%d %.17g %.17g %.17g %.17g %.17g %.17g\n", k + 1, rot(st.vx[k], st.vy[k], 0, 0),
+                   rot(st.vx[k], st.vy[k], 0, 1), rot(st.vx[k], st.vy[k], 0, 2), rot(0, 0, st.w[k], 0),
+                   rot(0, 0, st.w[k], 1), rot(0, 0, st.w[k], 2));
+    std::fclose(f);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  for (const auto& [branch, cap] : {std::pair<std::string, std::string>{"unloading", "magnitude"},
+                                    {"velocity", "shifted"},
+                                    {"unloading", "repulsive"}}) {
+    Session s(fmt::format("log_tilted_{}_{}_np{}.lammps", branch, cap, lmptest::ranks()));
+    s.run(fmt::format(
+        "units si\ndimension 3\natom_style sphere\natom_modify map array sort 1 0\nnewton off\ncomm_modify vel yes\n"
+        "boundary f f f\nread_data {}\n"
+        "pair_style crumble chi 3 eta_n 8e-5 eta_s 5e-5 s 0.41 mu 0.1 branch {} cap {}\npair_coeff * *\n"
+        "neighbor 2e-5 bin\nneigh_modify every 1 delay 0 check no\ntimestep {:.17g}\nfix 1 all nve/sphere\n"
+        "run 400 post no\n",
+        data, branch, cap, kDt));
+    const auto f = s.gather("f", 3), t = s.gather("torque", 3);
+    if (lmptest::rank() != 0) continue;
+    Replay r(st, s.gather("rmass", 1), law(branch, cap));
+    std::size_t contacts = 0;
+    for (int k = 0; k < 400; ++k) contacts = r.step();
+    Diff d;
+    double off = 0;  // out of the plane
+    for (std::size_t i = 0; i < r.p.size(); ++i) {
+      double fl[3], tl[3];  // R^T of LAMMPS's force and torque
+      for (int c = 0; c < 3; ++c) {
+        fl[c] = R[0][c] * f[3 * i] + R[1][c] * f[3 * i + 1] + R[2][c] * f[3 * i + 2];
+        tl[c] = R[0][c] * t[3 * i] + R[1][c] * t[3 * i + 1] + R[2][c] * t[3 * i + 2];
+      }
+      d.fscale = std::max({d.fscale, std::fabs(r.p.fx[i]), std::fabs(r.p.fy[i])});
+      d.tscale = std::max(d.tscale, std::fabs(r.p.torque[i]));
+      d.force = std::max({d.force, std::fabs(fl[0] - r.p.fx[i]), std::fabs(fl[1] - r.p.fy[i])});
+      d.torque = std::max(d.torque, std::fabs(tl[2] - r.p.torque[i]));
+      off = std::max({off, std::fabs(fl[2]), std::fabs(tl[0]), std::fabs(tl[1])});
+    }
+    EXPECT_LT(d.force / d.fscale, 1e-9) << branch << " " << cap;
+    EXPECT_LT(d.torque / d.tscale, 1e-9) << branch << " " << cap;
+    EXPECT_LT(off / d.fscale, 1e-9) << branch << " " << cap;
+    EXPECT_GT(contacts, 80u);
+    std::printf(
+        "tilted plane, %d ranks, %s/%s: %zu contacts after 400 steps; largest difference / largest value: "
+        "force %.2e, torque %.2e, out of the plane %.2e\n",
+        lmptest::ranks(), branch.c_str(), cap.c_str(), contacts, d.force / d.fscale, d.torque / d.tscale,
+        off / d.fscale);
+  }
+}
 
 // Two powders side by side (normal along x) carried across the boundary between the two
 // ranks at 1 m/s by fix move, sliding past each other at 2 mm/s: the spring, d_s = 2 w T,
