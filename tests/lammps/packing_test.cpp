@@ -271,9 +271,9 @@ TEST(LammpsPacking, ForcesEqualTheReferenceKernelInATiltedPlane) {
         "neighbor 2e-5 bin\nneigh_modify every 1 delay 0 check no\ntimestep {:.17g}\nfix 1 all nve/sphere\n"
         "run 400 post no\n",
         data, branch, cap, kDt));
-    const auto f = s.gather("f", 3), t = s.gather("torque", 3);
+    const auto f = s.gather("f", 3), t = s.gather("torque", 3), mass = s.gather("rmass", 1);  // collective
     if (lmptest::rank() != 0) continue;
-    Replay r(st, s.gather("rmass", 1), law(branch, cap));
+    Replay r(st, mass, law(branch, cap));
     std::size_t contacts = 0;
     for (int k = 0; k < 400; ++k) contacts = r.step();
     Diff d;
