@@ -11,9 +11,11 @@
 #include "fmt_shim.h"  // before the LAMMPS headers
 // clang-format on
 #include "atom.h"
+#include "fix.h"
 #include "input.h"
 #include "lammps.h"
 #include "library.h"
+#include "modify.h"
 #include "pair_crumble.h"
 
 namespace crumble::lmptest {

@@ -1,5 +1,5 @@
 // Two spheres head-on in LAMMPS with pair_style crumble against the closed forms of
-// MODEL.md that crumble's own tests use (tests/integrate/auto_time_step_test.cpp):
+// docs/model.md that crumble's own tests use (tests/integrate/auto_time_step_test.cpp):
 // Hertz contact time and rebound, the adhesion's capture threshold and rebound speed.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -56,10 +56,13 @@ struct Outcome {
   bool separated = false;
 };
 
-// The pair along x at relative speed v, steps of t_c / 2000, for at most 12 t_c.
+// The pair along x at relative speed v, steps of t_c / 2000, for 12 t_c in one run:
+// fix vector records the overlap and the relative speed after every step (the log
+// holds the commands and two thermo lines, not a run per step).
 Outcome collide(double v, double chi, const std::string& branch, int dim) {
   Session s(fmt::format("log_two_body_{}d.lammps", dim));
   const double tc = hertz_time(v), dt = tc / 2000.0, gap = 2.0 * v * dt;
+  const int steps = 24000;
   s.run(
       fmt::format("units si\ndimension {}\natom_style sphere\natom_modify map array\nnewton off\ncomm_modify vel yes\n"
                   "boundary p p p\nregion b block -1e-3 1e-3 -1e-3 1e-3 -1e-3 1e-3\ncreate_box 1 b\n"
@@ -67,18 +70,21 @@ Outcome collide(double v, double chi, const std::string& branch, int dim) {
                   "set atom 1 diameter {:.17g} density {}\nset atom 2 diameter {:.17g} density {}\n"
                   "velocity all set 0 0 0\nset atom 1 vx {:.17g}\nset atom 2 vx {:.17g}\n"
                   "pair_style crumble chi {:.17g} eta_n 0 eta_s 0 branch {}\npair_coeff * *\n"
-                  "neighbor 1e-5 bin\ntimestep {:.17g}\nfix 1 all nve/sphere\n{}run 0 post no\n",
+                  "neighbor 1e-5 bin\ntimestep {:.17g}\nfix 1 all nve/sphere\n{}"
+                  "variable d equal {:.17g}-(x[2]-x[1])\nvariable u equal vx[2]-vx[1]\n"
+                  "fix rec all vector 1 v_d v_u\nrun {} post no\n",
                   dim, -a1 - gap / 2, a2 + gap / 2, 2 * a1, rho, 2 * a2, rho, v / 2, -v / 2, chi, branch, dt,
-                  dim == 2 ? "fix 2 all enforce2d\n" : ""));
-  auto* atom = s.lmp->atom;
-  auto overlap = [&] { return a1 + a2 - (atom->x[atom->map(2)][0] - atom->x[atom->map(1)][0]); };
+                  dim == 2 ? "fix 2 all enforce2d\n" : "", a1 + a2, steps));
+  LAMMPS_NS::Fix* rec = s.lmp->modify->fix[s.lmp->modify->find_fix("rec")];
+  // Row k: after k steps (row 0: the setup).
+  EXPECT_EQ(rec->size_array_rows, steps + 1);
   Outcome o;
-  double d_prev = overlap(), t = 0, t_in = -1;
-  for (long k = 0; k < 24000; ++k) {
-    s.run("run 1 pre no post no");
+  double d_prev = rec->compute_array(0, 0), t = 0, t_in = -1;
+  for (int k = 1; k < rec->size_array_rows; ++k) {
     t += dt;
-    const double d = overlap();
+    const double d = rec->compute_array(k, 0);
     o.dmax = std::max(o.dmax, d);
+    o.v_out = std::fabs(rec->compute_array(k, 1));
     if (t_in < 0 && d > 0) t_in = t - dt * d / (d - d_prev);
     if (t_in >= 0 && d <= 0) {
       o.contact_time = t - dt * (-d) / (d_prev - d) - t_in;
@@ -87,7 +93,6 @@ Outcome collide(double v, double chi, const std::string& branch, int dim) {
     }
     d_prev = d;
   }
-  o.v_out = std::fabs(atom->v[atom->map(2)][0] - atom->v[atom->map(1)][0]);
   return o;
 }
 }  // namespace
