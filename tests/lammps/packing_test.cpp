@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -136,20 +137,55 @@ struct Replay {
 struct Diff {
   double force = 0, torque = 0, fscale = 0, tscale = 0;
 };
-// Largest difference of forces and torques against the largest of each.
-Diff compare(Session& s, const Replay& r) {
-  const auto f = s.gather("f", 3), t = s.gather("torque", 3);
+// The reference's forces and torques at one moment.
+struct Snapshot {
+  std::vector<double> fx, fy, torque;
+  explicit Snapshot(const Particles& p) : fx(p.fx), fy(p.fy), torque(p.torque) {}
+};
+// Largest difference of LAMMPS's forces and torques (f, t: gathered, 3 per atom) against
+// the largest of each.
+Diff compare(const std::vector<double>& f, const std::vector<double>& t, const Snapshot& r) {
   Diff d;
-  for (std::size_t i = 0; i < r.p.size(); ++i) {
-    d.fscale = std::max({d.fscale, std::fabs(r.p.fx[i]), std::fabs(r.p.fy[i])});
-    d.tscale = std::max(d.tscale, std::fabs(r.p.torque[i]));
-    d.force = std::max({d.force, std::fabs(f[3 * i] - r.p.fx[i]), std::fabs(f[3 * i + 1] - r.p.fy[i])});
-    d.torque = std::max(d.torque, std::fabs(t[3 * i + 2] - r.p.torque[i]));
+  for (std::size_t i = 0; i < r.fx.size(); ++i) {
+    d.fscale = std::max({d.fscale, std::fabs(r.fx[i]), std::fabs(r.fy[i])});
+    d.tscale = std::max(d.tscale, std::fabs(r.torque[i]));
+    d.force = std::max({d.force, std::fabs(f[3 * i] - r.fx[i]), std::fabs(f[3 * i + 1] - r.fy[i])});
+    d.torque = std::max(d.torque, std::fabs(t[3 * i + 2] - r.torque[i]));
   }
   return d;
 }
 
 std::string data_file(const std::string& name) { return fmt::format("{}_np{}.data", name, lmptest::ranks()); }
+
+constexpr int kSteps = 400, kBlock = 50;  // compared every kBlock steps
+
+// The reference's replay of the 24 x 24 packing for one law, kept for the process: the 2D
+// and the 3D test compare against the same run (the plane of the 3D box is the 2D state).
+struct ReferenceRun {
+  std::vector<double> mass;
+  std::vector<Snapshot> blocks;           // after each kBlock steps
+  std::vector<Snapshot> control;          // the history dropped: after the first block only
+  std::size_t contacts = 0, sliding = 0;  // at the end
+};
+const ReferenceRun& reference_run(const State& st, const std::vector<double>& mass, const std::string& branch,
+                                  const std::string& cap) {
+  static std::map<std::string, ReferenceRun> runs;
+  ReferenceRun& run = runs[branch + "/" + cap];
+  if (run.mass == mass) return run;
+  run = ReferenceRun{};
+  run.mass = mass;
+  Replay r(st, mass, law(branch, cap));
+  for (int k = 0; k < kSteps; k += kBlock) {
+    for (int j = 0; j < kBlock; ++j) run.contacts = r.step();
+    run.blocks.emplace_back(r.p);
+  }
+  run.sliding = std::count_if(r.ref.history.begin(), r.ref.history.end(), [](auto& e) { return e.second.ds != 0.0; });
+  Replay control(st, mass, law(branch, cap));
+  control.forget = true;
+  for (int j = 0; j < kBlock; ++j) control.step();
+  run.control.emplace_back(control.p);
+  return run;
+}
 
 // dim 3: the same packing in a plane of a 3D box, so the 3D law (the spring as a vector
 // turned with the contact plane) must give the 2D reference's forces.
@@ -157,7 +193,6 @@ void forces_equal_reference(int dim) {
   const State st = grid_state(24);
   const std::string data = data_file(fmt::format("packing{}d", dim));
   write_data(st, data, dim == 2 ? 1e-4 : 1e-3);
-  const int steps = 400;
   std::vector<std::vector<double>> torques;  // final torques per law
   const bool me0 = lmptest::rank() == 0;     // crumble's side runs on rank 0
   for (const std::string branch : {"velocity", "unloading"})
@@ -167,30 +202,23 @@ void forces_equal_reference(int dim) {
       Session s(fmt::format("log_packing{}d_{}_{}_np{}.lammps", dim, branch, cap, lmptest::ranks()));
       s.run(setup_commands(data, branch, cap, dim));
       s.run("run 0 post no");
-      Replay r(st, s.gather("rmass", 1), law(branch, cap));
+      const auto mass = s.gather("rmass", 1);  // collective
+      const ReferenceRun* ref = me0 ? &reference_run(st, mass, branch, cap) : nullptr;
       // The control (once per branch rule): the same replay with the history dropped.
       const bool with_control = cap == "magnitude";
-      Replay control(st, s.gather("rmass", 1), law(branch, cap));
-      control.forget = true;
-      Diff worst;
-      std::size_t contacts = 0, sliding = 0;
-      for (int k = 0; k < steps; k += 50) {
-        s.run("run 50 pre no post no");
-        if (!me0) {
-          compare(s, r);  // the gathers are collective
-          continue;
-        }
-        for (int j = 0; j < 50; ++j) {
-          contacts = r.step();
-          if (with_control) control.step();
-        }
-        const Diff d = compare(s, r);
+      Diff worst, c;
+      std::vector<double> f, t;
+      for (int k = 0; k < kSteps; k += kBlock) {
+        s.run(fmt::format("run {} pre no post no", kBlock));
+        f = s.gather("f", 3);  // the gathers are collective
+        t = s.gather("torque", 3);
+        if (!me0) continue;
+        const Diff d = compare(f, t, ref->blocks[k / kBlock]);
         worst.force = std::max(worst.force, d.force / d.fscale);
         worst.torque = std::max(worst.torque, d.torque / d.tscale);
+        if (k == 0) c = compare(f, t, ref->control[0]);
       }
-      sliding = std::count_if(r.ref.history.begin(), r.ref.history.end(), [](auto& e) { return e.second.ds != 0.0; });
-      const Diff c = compare(s, control);
-      torques.push_back(s.gather("torque", 3));
+      torques.push_back(t);
       if (!me0) continue;
       EXPECT_LT(worst.force, 1e-10) << branch << " " << cap;
       EXPECT_LT(worst.torque, 1e-10) << branch << " " << cap;
@@ -198,13 +226,15 @@ void forces_equal_reference(int dim) {
       if (with_control) {
         EXPECT_GT(c.torque / c.tscale, 1e-2) << branch << " " << cap;
       }
-      EXPECT_GT(contacts, 800u);
-      EXPECT_EQ(sliding, contacts);
+      EXPECT_GT(ref->contacts, 800u);
+      EXPECT_EQ(ref->sliding, ref->contacts);
       std::printf(
           "%dD, %d ranks, %s/%s: %zu contacts after %d steps; largest difference / largest value: force %.2e, "
           "torque %.2e%s\n",
-          dim, lmptest::ranks(), branch.c_str(), cap.c_str(), contacts, steps, worst.force, worst.torque,
-          with_control ? fmt::format(" (history dropped: torque {:.2e})", c.torque / c.tscale).c_str() : "");
+          dim, lmptest::ranks(), branch.c_str(), cap.c_str(), ref->contacts, kSteps, worst.force, worst.torque,
+          with_control
+              ? fmt::format(" (history dropped, after {} steps: torque {:.2e})", kBlock, c.torque / c.tscale).c_str()
+              : "");
     }
   // Each branch rule and cap changes the forces (the packing has capped and departing contacts).
   auto differ = [&](std::size_t u, std::size_t v) {
