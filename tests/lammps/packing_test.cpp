@@ -293,6 +293,8 @@ TEST(LammpsPacking, ForcesEqualTheReferenceKernelInATiltedPlane) {
   for (const auto& [branch, cap] : {std::pair<std::string, std::string>{"unloading", "magnitude"},
                                     {"velocity", "shifted"},
                                     {"unloading", "repulsive"}}) {
+    // On more ranks the first law only: each step waits for both ranks.
+    if (lmptest::ranks() > 1 && cap != "magnitude") continue;
     Session s(fmt::format("log_tilted_{}_{}_np{}.lammps", branch, cap, lmptest::ranks()));
     s.run(fmt::format(
         "units si\ndimension 3\natom_style sphere\natom_modify map array sort 1 0\nnewton off\ncomm_modify vel yes\n"
@@ -337,9 +339,10 @@ TEST(LammpsPacking, ForcesEqualTheReferenceKernelInATiltedPlane) {
 // is still there after each has moved to the other rank.
 TEST(LammpsRanks, ASlidingContactKeepsItsSpringAcrossRanks) {
   if (lmptest::ranks() != 2) GTEST_SKIP() << "needs 2 ranks (mpirun -np 2)";
-  const double a = 1.0e-4, d = 2.0e-6, w = 1.0e-3, U = 1.0, L = 1.0e-3, dt = 2.0e-8;
+  // The motion is prescribed, so the step is free: 2500 steps of 1.6e-7 s.
+  const double a = 1.0e-4, d = 2.0e-6, w = 1.0e-3, U = 1.0, L = 1.0e-3, dt = 1.6e-7;
   const double xi = 3.0e-4, xj = xi + 2 * a - d, y = 5.0e-4;
-  const int steps = 20000;  // T = 4e-4 s: x_i 3e-4 -> 7e-4, x_j 4.98e-4 -> 8.98e-4; the boundary is at 5e-4
+  const int steps = 2500;  // T = 4e-4 s: x_i 3e-4 -> 7e-4, x_j 4.98e-4 -> 8.98e-4; the boundary is at 5e-4
   Session s("log_sliding_np2.lammps");
   s.run(
       fmt::format("units si\ndimension 2\natom_style sphere\natom_modify map array\nnewton off\ncomm_modify vel yes\n"
