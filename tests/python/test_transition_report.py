@@ -8,6 +8,7 @@ import subprocess
 import sys
 
 import pytest
+from conftest import SHAPE_BREAKPOINTS, write_table
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCRIPT = os.path.join(REPO, "tools", "transition_report.py")
@@ -31,17 +32,9 @@ def write_sweep(d):
         [1, 3, 2, "f", "done", 1.6, 0.15, 0.0, 0.0, 0.50],
         [1, 3, 3, "g", "failed"] + [""] * 5,
     ]
-    with open(os.path.join(d, "sweep.csv"), "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(KEYS)
-        w.writerows(rows)
+    write_table(os.path.join(d, "sweep.csv"), KEYS, rows)
     with open(os.path.join(d, "breakpoints.csv"), "w") as f:
-        f.write("chi,delta_g,slope_left,slope_right,rms,points,y_break,delta_g_boot_mean,delta_g_boot_sd,"
-                "delta_g_p16,delta_g_p84,boot_samples,measure,delta_aicc,smooth_degree,kink_share,kink_breakpoint,"
-                "kink_breakpoint_sd\n")
-        f.write("1,0.98,0.0001,0.009,0.001,10,0.1,1.05,0.2,0.8,1.3,1000,free_area_fraction,-1.5,2,0.3,0.9,0.4\n")
-        f.write("1,1.1,0.01,0.3,0.05,10,1.2,1.1,0.1,1,1.25,1000,fractal_dimension,6.25,3,0.91,1.05,0.12\n")
-        f.write("1,,,,,2,,,,,,,psi6_global,,,,,\n")
+        f.write(SHAPE_BREAKPOINTS + "1,,,,,2,,,,,,,psi6_global,,,,,\n")
 
 
 def test_seed_statistics_and_boundary_runs(tmp_path):
@@ -85,3 +78,23 @@ def test_bad_cut_and_empty_sweep(tmp_path):
         f.write(",".join(KEYS) + "\n1,0,1,a,failed,,,,,\n")
     r = subprocess.run([sys.executable, SCRIPT, str(tmp_path / "e")], capture_output=True, text=True)
     assert r.returncode != 0 and "no finished run" in r.stderr
+
+
+def test_the_interior_runs_get_their_own_verdict(tmp_path):
+    pytest.importorskip("crumble")
+    # D_f with a kink at Delta 1 in the runs that stay inside; runs along the bottom layer
+    # (crack_bottom_fraction 0.9) carry a smooth rise that the table must not mix in.
+    rows = []
+    for d in (0.0, 0.5, 1.0, 1.5, 2.0, 3.0):
+        for seed, eps in ((1, -0.004), (2, 0.0), (3, 0.004)):
+            rows.append([1, d, seed, f"r{d}_{seed}", "done", 1.0 + 0.3 * max(0.0, d - 1.0) + eps, 0.1, 0.0, 0.0, 0.9])
+        rows.append([1, d, 9, f"b{d}", "done", 0.5 + 0.1 * d * d, 0.1, 0.9, 0.0, 0.9])
+    write_table(tmp_path / "sweep.csv", KEYS, rows)
+    r = subprocess.run([sys.executable, SCRIPT, str(tmp_path), "--no-figure"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    md = (tmp_path / "transition" / "transition.md").read_text()
+    part = md.split("do not fail along a boundary layer (18)")[1].split("## Runs per point")[0]
+    line = [q for q in part.splitlines() if q.startswith("| D_f | 1 | 18 |")]
+    assert line and "sudden (kink)" in line[0], part
+    assert abs(float(line[0].split("|")[6].split("±")[0]) - 1.0) < 0.05, line[0]
+    assert "| 1 | 0 | 4 | 1 |" in md  # four runs at Delta 0, one along the bottom
