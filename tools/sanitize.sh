@@ -39,6 +39,7 @@ slow_under_asan=(  # seconds under ASan, Xeon Skylake-SP host, 2 jobs
   'AnalyzeCommand\.PackingMeasuresReadTheRelaxationsEnd'       # 43
   '^CaseMessages$'                                              # 326: messages (fuzz_config reads cases)
   '^InstallPrefix$' '^DebPackage$'                              # 98, 40: packaging
+  '^LammpsPacking\.'                                           # 24 x 24 packings against the reference kernel
 )
 exclude="${CRUMBLE_ASAN_EXCLUDE-$(IFS='|'; echo "${slow_under_asan[*]}")}"
 [ -n "$exclude" ] && args+=(-E "$exclude")
