@@ -62,6 +62,7 @@ void Engine::set_contact(const ContactParams& c) {
   // dmax is tracked under the unloading rule only: switching to it starts each touching
   // contact from its present overlap (or the larger value it still holds).
   const bool start_dmax = cp.branch != BranchRule::Unloading && c.branch == BranchRule::Unloading;
+  const HertzParams old_hertz = cp.hertz;
   cp = c;
   ahead_ = false;
   if (start_dmax && set.kernel == KernelKind::Fast) {
@@ -72,11 +73,22 @@ void Engine::set_contact(const ContactParams& c) {
       if (d > 0.0) cl_.dmax[k] = std::max(cl_.dmax[k], d);
     }
   }
+  // k_H depends on the material only: a change of chi alone (the settle's ramp, every
+  // step) recomputes the pulls from the k_H kept, the same bits.
+  const bool same_material = c.hertz.E == old_hertz.E && c.hertz.nu == old_hertz.nu && cl_.kh.size() == cl_.size();
   const double kh_material = Hertz::material(cp.hertz);
-  for (std::size_t k = 0; k < cl_.size(); ++k) {
-    const double ai = p.radius[cl_.i[k]], aj = p.radius[cl_.j[k]];
-    cl_.kh[k] = Hertz::k_H(kh_material, ai, aj);
-    cl_.pull[k] = cp.chi > 0.0 ? PaperAdhesion::pull(cl_.kh[k], PaperAdhesion::d0(cp.chi, ai, aj)) : 0.0;
+  const std::size_t np = cl_.size();
+  const std::uint32_t* __restrict I = cl_.i.data();
+  const std::uint32_t* __restrict J = cl_.j.data();
+  const double* __restrict R = p.radius.data();
+  double* __restrict KH = cl_.kh.data();
+  double* __restrict PULL = cl_.pull.data();
+  const double chi = cp.chi;
+#pragma omp parallel for schedule(static) if (np > parallel_min)
+  for (std::size_t k = 0; k < np; ++k) {
+    const double ai = R[I[k]], aj = R[J[k]];
+    if (!same_material) KH[k] = Hertz::k_H(kh_material, ai, aj);
+    PULL[k] = chi > 0.0 ? PaperAdhesion::pull(KH[k], PaperAdhesion::d0(chi, ai, aj)) : 0.0;
   }
 }
 

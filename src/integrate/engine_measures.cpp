@@ -21,14 +21,24 @@ std::vector<std::pair<std::int64_t, std::int64_t>> Engine::touching_pairs() cons
 
 std::array<double, 3> Engine::contact_virial() const {
   if (set.kernel != KernelKind::Fast) return ref_.virial;
-  // Pairs not touching carry zero force: skipped before their positions are gathered.
+  // Pairs not touching carry a force of +-0 (the kernel's select): their terms +-0 leave
+  // every partial sum as it was (a sum that starts at +0.0 is never -0.0), so no branch
+  // on touching, which a packing's mix of pairs mispredicts.
+  const std::uint32_t* __restrict I = cl_.i.data();
+  const std::uint32_t* __restrict J = cl_.j.data();
+  const std::int8_t* __restrict IMX = cl_.imx.data();
+  const std::int8_t* __restrict IMY = cl_.imy.data();
+  const double* __restrict FX = cl_.fx.data();  // force on i
+  const double* __restrict FY = cl_.fy.data();
+  const double* __restrict X = p.x.data();
+  const double* __restrict Y = p.y.data();
+  const double lx = box.lx(), ly = box.ly();
   return deterministic_sum<3>(cl_.size(), [&](std::size_t k, std::array<double, 3>& acc) {
-    if (!cl_.touching[k]) return;
-    const std::size_t a = cl_.i[k], b = cl_.j[k];
-    const double dx = p.x[b] + cl_.imx[k] * box.lx() - p.x[a], dy = p.y[b] + cl_.imy[k] * box.ly() - p.y[a];
-    acc[0] -= dx * cl_.fx[k];  // cl_.fx: force on i
-    acc[1] -= dy * cl_.fy[k];
-    acc[2] -= dx * cl_.fy[k];
+    const std::size_t a = I[k], b = J[k];
+    const double dx = X[b] + IMX[k] * lx - X[a], dy = Y[b] + IMY[k] * ly - Y[a];
+    acc[0] -= dx * FX[k];
+    acc[1] -= dy * FY[k];
+    acc[2] -= dx * FY[k];
   });
 }
 

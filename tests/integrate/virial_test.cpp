@@ -4,9 +4,12 @@
 // wall load in a packing at rest).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "contact/hertz.hpp"
+#include "core/reduce.hpp"
 #include "support/engine_builders.hpp"
 
 using namespace crumble;
@@ -64,4 +67,35 @@ TEST(Virial, FastAndReferenceKernelsAgreeOnADensePacking) {
   const auto a = fast.contact_virial(), b = ref.contact_virial();
   const double scale = std::fabs(a[0]) + std::fabs(a[1]);
   for (int m = 0; m < 3; ++m) EXPECT_NEAR(a[m], b[m], 1e-9 * scale) << m;
+}
+
+TEST(Virial, BranchFreeSumEqualsTheSumOverTouchingPairsBitForBit) {
+  Engine e;
+  random_packing(e, 60, 60, 1e-4, 0.05, 0.05, 7, true, 2.0, 0.02);
+  e.cp = paper_contact(2.0, 0.3, 0.3);
+  e.set.dt = 2e-9;
+  e.set.skin = 2e-5;
+  e.init();
+  e.run(200);
+  const ContactList& cl = e.contacts();
+  ASSERT_GT(e.touching, 50u);
+  ASSERT_LT(e.touching, cl.size()) << "the list must hold pairs that do not touch";
+  ASSERT_GT(cl.size(), 2 * reduce_block) << "more than one block of the sum";
+  // The sum written out: touching pairs only, in pair order, in the blocks of the sum.
+  std::array<double, 3> want{};
+  std::vector<std::array<double, 3>> part((cl.size() + reduce_block - 1) / reduce_block);
+  for (std::size_t k = 0; k < cl.size(); ++k) {
+    if (!cl.touching[k]) continue;
+    const std::size_t a = cl.i[k], b = cl.j[k];
+    const double dx = e.p.x[b] + cl.imx[k] * e.box.lx() - e.p.x[a];
+    const double dy = e.p.y[b] + cl.imy[k] * e.box.ly() - e.p.y[a];
+    auto& acc = part[k / reduce_block];
+    acc[0] -= dx * cl.fx[k];
+    acc[1] -= dy * cl.fy[k];
+    acc[2] -= dx * cl.fy[k];
+  }
+  for (const auto& acc : part)
+    for (int m = 0; m < 3; ++m) want[m] += acc[m];
+  const auto got = e.contact_virial();
+  for (int m = 0; m < 3; ++m) EXPECT_EQ(got[m], want[m]) << m;
 }
