@@ -27,12 +27,7 @@ void expect_constants(const Engine& e, const ContactParams& c) {
 
 TEST(SetContact, ChiAloneGivesThePullsOfTheNewChiAndANewMaterialNewStiffnesses) {
   Engine e;
-  random_packing(e, 12, 12, 1e-4, 0.05, 0.05, 7, true, 2.0, 0.02);
-  e.cp = paper_contact(2.0, 0.3, 0.3);
-  e.set.dt = 2e-9;
-  e.set.skin = 2e-5;
-  e.init();
-  e.run(50);
+  run_adhesive_packing(e, 12, 12, 50);
   expect_constants(e, e.cp);
   ContactParams c = e.cp;
   for (const double chi : {0.0, 0.37, 3.0}) {

@@ -71,12 +71,7 @@ TEST(Virial, FastAndReferenceKernelsAgreeOnADensePacking) {
 
 TEST(Virial, BranchFreeSumEqualsTheSumOverTouchingPairsBitForBit) {
   Engine e;
-  random_packing(e, 60, 60, 1e-4, 0.05, 0.05, 7, true, 2.0, 0.02);
-  e.cp = paper_contact(2.0, 0.3, 0.3);
-  e.set.dt = 2e-9;
-  e.set.skin = 2e-5;
-  e.init();
-  e.run(200);
+  run_adhesive_packing(e, 60, 60, 200);
   const ContactList& cl = e.contacts();
   ASSERT_GT(e.touching, 50u);
   ASSERT_LT(e.touching, cl.size()) << "the list must hold pairs that do not touch";

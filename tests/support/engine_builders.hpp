@@ -62,6 +62,17 @@ inline void random_packing(Engine& e, int nx, int ny, double a0, double spread, 
   e.box = Box{0.0, nx * h, 0.0, ny * h, periodic_y};
 }
 
+// A random packing (periodic in y, 5 % spread) with adhesion chi = 2 % and friction, its
+// contacts given history by `steps` steps of 2 ns.
+inline void run_adhesive_packing(Engine& e, int nx, int ny, int steps) {
+  random_packing(e, nx, ny, 1e-4, 0.05, 0.05, 7, true, 2.0, 0.02);
+  e.cp = paper_contact(2.0, 0.3, 0.3);
+  e.set.dt = 2e-9;
+  e.set.skin = 2e-5;
+  e.init();
+  e.run(steps);
+}
+
 // Two engines hold the same state bit for bit: powders (ids, positions, velocities,
 // spins) and the tangential springs of their contacts (for thread-count identity).
 inline void expect_same_state(const Engine& a, const Engine& b) {
