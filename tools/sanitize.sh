@@ -5,8 +5,8 @@
 # in tools/sanitizer/lsan.supp cover Open MPI's own allocations only.
 # Left out by default, because each replays whole staged runs (tens of thousands of steps)
 # whose code the shorter cases run under ASan too, and together they took most of CI's
-# 5,400 s (docs/reliability.md lists them with their ASan times and the cases that cover
-# their code): see slow_under_asan below. CRUMBLE_ASAN_EXCLUDE (a ctest -E regex)
+# 5,400 s: slow_under_asan below, each with its ASan time (docs/reliability.md says which
+# cases cover their code). CRUMBLE_ASAN_EXCLUDE (a ctest -E regex)
 # replaces the list; CRUMBLE_ASAN_EXCLUDE="" runs everything.
 set -euo pipefail
 cd "$(dirname "$0")/.."

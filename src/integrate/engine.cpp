@@ -75,7 +75,7 @@ void Engine::set_contact(const ContactParams& c) {
   }
   // k_H depends on the material only: a change of chi alone (the settle's ramp, every
   // step) recomputes the pulls from the k_H kept, the same bits.
-  const bool same_material = c.hertz.E == old_hertz.E && c.hertz.nu == old_hertz.nu && cl_.kh.size() == cl_.size();
+  const bool same_material = c.hertz.E == old_hertz.E && c.hertz.nu == old_hertz.nu;
   const double kh_material = Hertz::material(cp.hertz);
   const std::size_t np = cl_.size();
   const std::uint32_t* __restrict I = cl_.i.data();
